@@ -1,0 +1,17 @@
+"""appendage: vibrations of deploying spacecraft appendages, after "Approximate Solutions for
+Vibrations of Deploying Appendages". See the book for the derivations."""
+
+from .analytical import uncoupled
+from .cases import Case, Solution
+from .matrices import beam_matrices, tether_matrices
+from .numerical import integrate, square_exact
+from .paper import CASE_NAMES, paper_case
+from .schedules import Exponential, SquareLinear, Uniform
+from .shapes import cantilever_roots, cantilever_shape, string_shape
+from .systems import Beam, Tether
+
+__all__ = [
+    "Beam", "CASE_NAMES", "Case", "Exponential", "Solution", "SquareLinear", "Tether", "Uniform",
+    "beam_matrices", "cantilever_roots", "cantilever_shape", "integrate", "paper_case",
+    "square_exact", "string_shape", "tether_matrices", "uncoupled",
+]

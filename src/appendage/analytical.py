@@ -1,0 +1,210 @@
+"""The uncoupled closed forms of the paper: exact (Bessel functions through ``mpmath``) and
+asymptotic (large-argument), with their constants fitted to the case's initial conditions.
+
+Neglecting the coupling (off-diagonal A, B), each modal coordinate obeys a scalar ODE whose exact
+solution is a Bessel form f_i = P(t) [C_1 J_ν(z_i) + C_2 Y_ν(z_i)] with z_i = κ_i w(t):
+
+========================  ==========  ===============  ====================  =====================
+case                      P(t)        w(t)             κ_i                   ν_i
+========================  ==========  ===============  ====================  =====================
+uniform beam (Eq. 15)     L^(1/2)     1 / L            β_i (Eq. 15)          (1 + 4 B_ii)^(1/2) / 2
+exponential beam (Eq. 21) 1           (L_i / L)²       β_ie (Eq. 20)         B_ii^(1/2) / 2
+exponential tether (41)   τ           (L_o / L)^(1/2)  λ_i (Eq. 40b)         (1 + 4 h_i)^(1/2)
+========================  ==========  ===============  ====================  =====================
+
+(Eq. 21b prints ν_i = B_ii / 4: the order solves ν² = B_ii / 4.) J_ν, Y_ν is used in place of the
+paper's J_ν, J_-ν, which are dependent for integer ν. The asymptotic forms (Eqs. 16, 22, 42) are the
+large-argument limit f_i = D_i P z^(-1/2) cos(z + Ψ_i); the square-linear case has no Bessel form:
+its uncoupled equation (Eq. 30) has constant coefficients in s = ln L², and Eq. 31,
+f_i = L A_i cos(2 (D_ii - 1/4)^(1/2) ln L + Ψ_i), is exact for both forms.
+"""
+
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+
+from .cases import Solution
+from .schedules import Exponential, SquareLinear, Uniform
+from .systems import Beam, Tether
+
+FORMS = ("bessel", "asymptotic")
+
+
+@dataclass(frozen=True)
+class _BesselForm:
+    """f_i(t) = P(t) Z_ν(κ w(t)) for each mode: orders ν (n,), scales κ (n,), and callables of t
+    giving P, Ṗ, w, ẇ."""
+
+    nu: np.ndarray
+    kappa: np.ndarray
+    P: object
+    Pdot: object
+    w: object
+    wdot: object
+
+
+def _uniform_beam(case, n):
+    """Eq. 15: f_i = τ^(1/2) Z_ν(β_i/τ), τ = L, β_i = (EI λ_i⁴ / m V²)^(1/2), ν = (1+4B_ii)^(1/2)/2."""
+    _, B = case.system.matrices(n)
+    k, _ = case.system.stiffness_law(n)
+    s = case.schedule
+    L = s.length
+    return _BesselForm(nu=_order(1.0 + 4.0 * np.diag(B), "1 + 4 B_ii") / 2.0,
+                       kappa=np.sqrt(k) / abs(s.V),
+                       P=lambda t: np.sqrt(L(t)), Pdot=lambda t: s.V / (2.0 * np.sqrt(L(t))),
+                       w=lambda t: 1.0 / L(t), wdot=lambda t: -s.V / L(t) ** 2)
+
+
+def _exponential_beam(case, n):
+    """Eq. 21: f_i = Z_ν(β_ie τ_e), τ_e = (L_i/L)², β_ie = (EI λ_i⁴ / 4 b² m L_i⁴)^(1/2) (Eq. 20),
+    ν = B_ii^(1/2) / 2."""
+    _, B = case.system.matrices(n)
+    k, _ = case.system.stiffness_law(n)
+    s = case.schedule
+    b, L0 = s.rate_constant, s.L0
+    tau = lambda t: (L0 / s.length(t)) ** 2  # noqa: E731
+    return _BesselForm(nu=_order(np.diag(B), "B_ii") / 2.0,
+                       kappa=np.sqrt(k) / (2.0 * abs(b) * L0**2),
+                       P=lambda t: np.ones_like(np.asarray(t, dtype=float)),
+                       Pdot=lambda t: np.zeros_like(np.asarray(t, dtype=float)),
+                       w=tau, wdot=lambda t: -2.0 * b * tau(t))
+
+
+def _exponential_tether(case, n):
+    """Eq. 41: f_i = τ Z_ν(λ_i τ), τ = (L_o/L)^(1/2) (Eq. 38), λ_i = (2/c) iπΩ (3 ms / ρ L_o)^(1/2)
+    (Eq. 40b), ν = (1 + 4 h_i)^(1/2) with h_i = B_ii - A_ii = i²π²/3."""
+    A, B = case.system.matrices(n)
+    k, _ = case.system.stiffness_law(n)
+    s = case.schedule
+    c, L0 = -s.rate_constant, s.L0
+    tau = lambda t: np.sqrt(L0 / s.length(t))  # noqa: E731
+    return _BesselForm(nu=_order(1.0 + 4.0 * (np.diag(B) - np.diag(A)), "1 + 4 h_i"),
+                       kappa=2.0 * np.sqrt(k / L0) / abs(c),
+                       P=tau, Pdot=lambda t: c / 2.0 * tau(t),
+                       w=tau, wdot=lambda t: c / 2.0 * tau(t))
+
+
+def _order(square, what):
+    """The square root of ``square`` (the Bessel order, or twice it), which must be real."""
+    if np.any(square <= 0):
+        raise ValueError(f"{what} must be > 0 for a real Bessel order; got {square.min():g}")
+    return np.sqrt(square)
+
+
+_BESSEL_FORMS = {(Beam, Uniform): _uniform_beam, (Beam, Exponential): _exponential_beam,
+                 (Tether, Exponential): _exponential_tether}
+
+
+def _zeros_if_static(case):
+    s = case.schedule
+    rate = {Uniform: "V", Exponential: "rate_constant", SquareLinear: "c"}[type(s)]
+    if getattr(s, rate) == 0:
+        raise ValueError(f"the closed forms need a moving length: {rate} must be nonzero")
+
+
+def _bessel_values(form, i, z):
+    """Z = (J_ν(z), Y_ν(z)) and dZ/dz, shape (2, len(z)) each, by mpmath.
+
+    dZ/dz = Z_(ν-1) - (ν/z) Z_ν (DLMF 10.6.2) costs two evaluations where mpmath's
+    ``derivative=1`` costs three.
+    """
+    nu = mpmath.mpf(form.nu[i])
+    values, lower = np.empty((2, len(z))), np.empty((2, len(z)))
+    for k, x in enumerate(z):
+        for row, bessel in enumerate((mpmath.besselj, mpmath.bessely)):
+            values[row, k] = float(bessel(nu, x))
+            lower[row, k] = float(bessel(nu - 1, x))
+    return values, lower - form.nu[i] / np.asarray(z, dtype=float) * values
+
+
+def _bessel(case, t, form):
+    """Exact uncoupled solution: C_1, C_2 of each mode from f_i(0), ḟ_i(0)."""
+    f, fdot = np.empty((case.n, len(t))), np.empty((case.n, len(t)))
+    P, Pdot, w, wdot = form.P(t), form.Pdot(t), form.w(t), form.wdot(t)
+    P0, Pdot0, w0, wdot0 = (float(g(np.array([0.0]))[0]) for g in
+                            (form.P, form.Pdot, form.w, form.wdot))
+    for i in range(case.n):
+        kappa = form.kappa[i]
+        Z0, dZ0 = _bessel_values(form, i, [kappa * w0])
+        # f = P Z, ḟ = Ṗ Z + P κ ẇ Z'
+        system = np.array([P0 * Z0[:, 0], Pdot0 * Z0[:, 0] + P0 * kappa * wdot0 * dZ0[:, 0]])
+        C = np.linalg.solve(system, [case.f0[i], case.fdot0[i]])
+        Z, dZ = _bessel_values(form, i, kappa * w)
+        f[i] = P * (C @ Z)
+        fdot[i] = Pdot * (C @ Z) + P * kappa * wdot * (C @ dZ)
+    return f, fdot
+
+
+def _cosine(case, t, amplitude, phase):
+    """f_i = D_i Q(t) cos(θ_i(t) + Ψ_i), with D_i, Ψ_i fitted to f_i(0), ḟ_i(0).
+
+    ``amplitude(t)`` gives (Q, Q̇) and ``phase(t)`` gives (θ, θ̇), shape (n, len(t)) each.
+    """
+    (Q, Qdot), (theta, thetadot) = amplitude(t), phase(t)
+    (Q0, Qdot0), (theta0, thetadot0) = amplitude(np.array([0.0])), phase(np.array([0.0]))
+    Q0, Qdot0, theta0, thetadot0 = (a[:, 0] for a in (Q0, Qdot0, theta0, thetadot0))
+    # With X = D cos(θ0 + Ψ), Y = D sin(θ0 + Ψ): f(0) = Q0 X, ḟ(0) = Q̇0 X - Q0 θ̇0 Y.
+    X = case.f0 / Q0
+    Y = (Qdot0 * X - case.fdot0) / (Q0 * thetadot0)
+    cos, sin = np.cos(theta - theta0[:, None]), np.sin(theta - theta0[:, None])
+    g, gdot = X[:, None] * cos - Y[:, None] * sin, -(X[:, None] * sin + Y[:, None] * cos)
+    return Q * g, Qdot * g + Q * thetadot * gdot
+
+
+def _asymptotic(case, t, form):
+    """Eqs. 16a, 22a, 42: the large-argument limit f_i = D_i P z^(-1/2) cos(z + Ψ_i)."""
+    def amplitude(times):
+        P, Pdot = form.P(times), form.Pdot(times)
+        z, zdot = np.outer(form.kappa, form.w(times)), np.outer(form.kappa, form.wdot(times))
+        return P / np.sqrt(z), Pdot / np.sqrt(z) - 0.5 * P * zdot / z**1.5
+
+    def phase(times):
+        return np.outer(form.kappa, form.w(times)), np.outer(form.kappa, form.wdot(times))
+
+    return _cosine(case, t, amplitude, phase)
+
+
+def _square(case, t):
+    """Eq. 31: f_i = L A_i cos(2 (D_ii - 1/4)^(1/2) ln L + Ψ_is), D_ii = (EI/mc²) λ_i⁴ - B_ii/4."""
+    _, B = case.system.matrices(case.n)
+    k, _ = case.system.stiffness_law(case.n)
+    s = case.schedule
+    D = k / s.c**2 - np.diag(B) / 4.0
+    if np.any(D <= 0.25):
+        raise ValueError(f"Eq. 31 oscillates only if D_ii > 1/4; got D_ii = {D.min():g}")
+    omega = np.sqrt(D - 0.25)
+
+    def amplitude(times):
+        L = s.length(times)
+        return np.tile(L, (case.n, 1)), np.tile(s.rate(times), (case.n, 1))
+
+    def phase(times):
+        L = s.length(times)
+        return 2.0 * np.outer(omega, np.log(L)), 2.0 * np.outer(omega, s.rate(times) / L)
+
+    return _cosine(case, t, amplitude, phase)
+
+
+def uncoupled(case, t, form="bessel"):
+    """The paper's uncoupled solution of ``case`` at times ``t``.
+
+    ``form="bessel"``: the exact solution of the uncoupled ODE (Eqs. 15, 21, 41 with J_ν, Y_ν by
+    mpmath; Eq. 31 for the square-linear case). ``form="asymptotic"``: the large-argument forms
+    (Eqs. 16, 22, 42; Eq. 31 again for the square-linear case).
+    """
+    if form not in FORMS:
+        raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}; got {form!r}")
+    t = case.times(t)
+    _zeros_if_static(case)
+    kind = (type(case.system), type(case.schedule))
+    if kind == (Beam, SquareLinear):
+        f, fdot = _square(case, t)
+    elif kind in _BESSEL_FORMS:
+        bessel_form = _BESSEL_FORMS[kind](case, case.n)
+        f, fdot = (_bessel if form == "bessel" else _asymptotic)(case, t, bessel_form)
+    else:
+        known = ", ".join(f"{s.__name__} {a.__name__}" for a, s in [*_BESSEL_FORMS, (Beam, SquareLinear)])
+        raise ValueError(f"the paper gives no closed form for a {kind[1].__name__} "
+                         f"{kind[0].__name__}; closed forms exist for: {known}")
+    return Solution.of(case, t, f, fdot)

@@ -1,0 +1,82 @@
+"""A problem to solve (``Case``: appendage, length law, modal initial conditions) and its answer
+(``Solution``)."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import validation
+from .schedules import Schedule
+from .systems import Beam, Tether
+
+MAX_INTEGRATED_MODES = 20
+"""Largest number of modes the solvers accept."""
+
+
+@dataclass(frozen=True, eq=False)
+class Case:
+    """A deployment to solve: ``system`` moved by ``schedule`` over [0, ``t_end``] s from the modal
+    initial conditions f_i(0) = ``f0``[i-1], ḟ_i(0) = ``fdot0``[i-1]."""
+
+    system: Beam | Tether
+    schedule: Schedule
+    f0: np.ndarray
+    fdot0: np.ndarray
+    t_end: float
+    name: str = "custom"
+
+    def __post_init__(self):
+        if not isinstance(self.system, (Beam, Tether)):
+            raise ValueError(f"system must be a Beam or a Tether, got {self.system!r}")
+        if not isinstance(self.schedule, Schedule):
+            raise ValueError(f"schedule must be a Uniform, Exponential or SquareLinear schedule, "
+                             f"got {self.schedule!r}")
+        f0 = validation.finite_vector("f0", self.f0)
+        fdot0 = validation.finite_vector("fdot0", self.fdot0)
+        validation.count("len(f0)", len(f0), MAX_INTEGRATED_MODES)
+        if len(fdot0) != len(f0):
+            raise ValueError(f"fdot0 must have the length of f0 ({len(f0)}), got {len(fdot0)}")
+        t_end = validation.positive("t_end", self.t_end)
+        self.schedule.check_positive(t_end)
+        object.__setattr__(self, "f0", f0)
+        object.__setattr__(self, "fdot0", fdot0)
+        object.__setattr__(self, "t_end", t_end)
+
+    @property
+    def n(self):
+        """The number of modes given initial conditions."""
+        return len(self.f0)
+
+    def initial_state(self, n=None):
+        """(f(0), ḟ(0)) for ``n`` modes, padded with zeros beyond the case's own n."""
+        n = self.n if n is None else validation.count("n", n, MAX_INTEGRATED_MODES)
+        if n < self.n:
+            raise ValueError(f"n must be at least the case's {self.n} modes with initial "
+                             f"conditions (and at most {MAX_INTEGRATED_MODES}), got {n}")
+        pad = np.zeros(n - self.n)
+        return np.concatenate([self.f0, pad]), np.concatenate([self.fdot0, pad])
+
+    def times(self, t):
+        """``t`` checked: strictly increasing, inside [0, t_end]."""
+        return validation.times(t, self.t_end)
+
+
+@dataclass(frozen=True, eq=False)
+class Solution:
+    """Modal coordinates ``f``, ``fdot`` (shape (n, len(t))) at times ``t``, with the length L(t)
+    and the ``deflection``: tip u(L, t) of a beam, midpoint u(L/2, t) of a tether, in metres."""
+
+    t: np.ndarray
+    f: np.ndarray
+    fdot: np.ndarray
+    length: np.ndarray
+    deflection: np.ndarray
+
+    @classmethod
+    def of(cls, case, t, f, fdot):
+        """The solution of ``case`` with modal coordinates ``f``, ``fdot`` at times ``t``."""
+        validation.all_finite("f", f)
+        validation.all_finite("fdot", fdot)
+        length = case.schedule.length(t)
+        deflection = case.system.displacement(f, length, case.system.observed_xi)
+        return cls(t=t, f=f, fdot=fdot, length=length, deflection=deflection)

@@ -1,0 +1,66 @@
+"""Galerkin matrices A and B of Eqs. 8a, 8b (beam) and 36a, 36b (tether) for any n ≤ 50."""
+
+from functools import lru_cache
+
+import numpy as np
+
+from . import validation
+from .shapes import MAX_MODES, cantilever_shape, string_shape
+
+_NODES = 400
+"""Gauss-Legendre nodes on [0, 1]: enough to integrate products of the 50th modes (about 50
+oscillations and boundary layers of width 1/λ_50 ≈ 0.006) to round-off."""
+
+
+@lru_cache(maxsize=1)
+def _gauss():
+    x, w = np.polynomial.legendre.leggauss(_NODES)
+    return (x + 1.0) / 2.0, w / 2.0
+
+
+def _table(shape, n, derivative):
+    xi, _ = _gauss()
+    return np.array([shape(i, xi, derivative) for i in range(1, n + 1)])
+
+
+def _moment(left, right, power):
+    """The matrix of ∫_0^1 (1 - ξ)^power left_i(ξ) right_j(ξ) dξ by Gauss-Legendre quadrature."""
+    xi, w = _gauss()
+    return (left * (w * (1.0 - xi) ** power)) @ right.T
+
+
+@lru_cache(maxsize=None)
+def _beam(n):
+    phi, dphi = _table(cantilever_shape, n, 0), _table(cantilever_shape, n, 1)
+    eye = np.eye(n)
+    A = _moment(phi, dphi, 1) - eye / 2.0
+    B = A + _moment(dphi, dphi, 2) - eye / 4.0
+    return A, B
+
+
+@lru_cache(maxsize=None)
+def _tether(n):
+    phi, dphi, ddphi = (_table(string_shape, n, k) for k in (0, 1, 2))
+    A = _moment(phi, dphi, 1)
+    B = 2.0 * A - _moment(phi, ddphi, 2)
+    return A, B
+
+
+def beam_matrices(n):
+    """(A, B) of Eqs. 8a and 8b for the first ``n`` cantilever shapes.
+
+    A_ij = ∫(1-ξ) φ̂_i φ̂_j' dξ - δ_ij/2 is skew-symmetric with A_ii = 0;
+    B_ij = A_ij + ∫(1-ξ)² φ̂_i' φ̂_j' dξ - δ_ij/4.
+    """
+    n = validation.count("n", n, MAX_MODES)
+    return tuple(M.copy() for M in _beam(n))
+
+
+def tether_matrices(n):
+    """(A, B) of Eqs. 36a and 36b for the first ``n`` string shapes √2 sin(iπξ).
+
+    A_ij = ∫(1-ξ) φ_i φ_j' dξ, so A - I/2 is skew-symmetric and A_ii = 1/2;
+    B_ij = 2 A_ij - ∫(1-ξ)² φ_i φ_j'' dξ, with B_ii = 1/2 + i²π²/3.
+    """
+    n = validation.count("n", n, MAX_MODES)
+    return tuple(M.copy() for M in _tether(n))

@@ -1,0 +1,90 @@
+"""The coupled Eq. 7 (beam) / Eq. 35 (tether) integrated numerically, and Eq. 29 exactly."""
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.linalg import expm
+
+from . import validation
+from .cases import Solution
+from .schedules import SquareLinear
+from .systems import Beam
+
+METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+"""The methods of ``scipy.integrate.solve_ivp``."""
+
+_IMPLICIT = ("Radau", "BDF", "LSODA")
+
+
+def _coefficients(case, n):
+    """The function t -> (K, G) with f̈ = K f + G ḟ (Eq. 7 / Eq. 35): G = -2(L̇/L) A,
+    K = -[(L̈/L) A - (L̇/L)² B + C(L)]."""
+    A, B = case.system.matrices(n)
+    k, p = case.system.stiffness_law(n)
+    kinematics = case.schedule.relative_rates
+
+    def coefficients(time):
+        L, rate, accel = kinematics(time)
+        return rate**2 * B - accel * A - np.diag(k / L**p), -2.0 * rate * A
+
+    return coefficients
+
+
+def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None):
+    """Integrate the coupled Eq. 7 (beam) or Eq. 35 (tether) with ``scipy.integrate.solve_ivp``.
+
+    ``t`` are the output times (strictly increasing, in [0, case.t_end]); the integration starts at
+    t = 0. ``n`` modes (default the case's own), initial conditions padded with zeros. ``atol``
+    defaults to ``rtol`` times the largest initial modal coordinate or velocity.
+    """
+    t = case.times(t)
+    f0, fdot0 = case.initial_state(n)
+    n = len(f0)
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+    rtol = validation.positive("rtol", rtol)
+    scale = max(np.abs(f0).max(), np.abs(fdot0).max()) or 1.0
+    atol = rtol * scale if atol is None else validation.positive("atol", atol)
+    coefficients = _coefficients(case, n)
+
+    def jacobian(time, _state):
+        K, G = coefficients(time)
+        return np.block([[np.zeros((n, n)), np.eye(n)], [K, G]])
+
+    def rhs(time, state):
+        K, G = coefficients(time)
+        return np.concatenate([state[n:], K @ state[:n] + G @ state[n:]])
+
+    extra = {"jac": jacobian} if method in _IMPLICIT else {}
+    y0 = np.concatenate([f0, fdot0])
+    if t[-1] == 0.0:
+        states = y0[:, None]
+    else:
+        result = solve_ivp(rhs, (0.0, t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol,
+                           **extra)
+        if not result.success:
+            raise RuntimeError(f"solve_ivp ({method}) failed: {result.message}")
+        states = result.y
+    return Solution.of(case, t, states[:n], states[n:])
+
+
+def square_exact(case, t):
+    """Eq. 29: the exact solution of Eq. 24 (square-linear extension of a beam, all couplings kept).
+
+    With s = ln L² (Eq. 27a) and q = (f, df/ds), dq/ds = H q (Eq. 28) with the constant
+    H = [[0, 1], [-D, 1 - A]] and D = (EI/mc²) diag(λ⁴) - (A + B)/4, so that
+    q(s) = exp(H (s - s_0)) q(s_0) with s_0 = ln L_i², not 0; df/ds = (L²/c) ḟ.
+    """
+    if not isinstance(case.system, Beam) or not isinstance(case.schedule, SquareLinear):
+        raise ValueError("square_exact needs a Beam case with a SquareLinear schedule (Eq. 23)")
+    t = case.times(t)
+    f0, fdot0 = case.initial_state()
+    n, c, L0 = case.n, case.schedule.c, case.schedule.L0
+    A, B = case.system.matrices(n)
+    D = np.diag(case.system.stiffness(1.0, n)) / c**2 - (A + B) / 4.0
+    eye = np.eye(n)
+    H = np.block([[np.zeros((n, n)), eye], [-D, eye - A]])
+    L = case.schedule.length(t)
+    ds = np.log(L**2) - np.log(L0**2)
+    q0 = np.concatenate([f0, L0**2 / c * fdot0])
+    q = np.einsum("kij,j->ik", expm(ds[:, None, None] * H), q0)
+    return Solution.of(case, t, q[:n], q[n:] * c / L**2)

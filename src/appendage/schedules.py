@@ -1,0 +1,122 @@
+"""Length laws L(t) with L̇ and L̈: uniform (Eq. 9), exponential (Eqs. 17, 37), square-linear (Eq. 23)."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import validation
+
+
+class Schedule:
+    """A length law L(t). Subclasses give ``_length``, ``_rate`` (L̇) and ``_acceleration`` (L̈);
+    the public methods check that t is before the length reaches zero."""
+
+    L0: float
+
+    def zero_time(self):
+        """The first time t > 0 at which L(t) reaches zero (``inf`` if never)."""
+        return np.inf
+
+    def check_positive(self, t_end):
+        """Raise unless L(t) > 0 for all t in [0, t_end]."""
+        if self.zero_time() <= t_end:
+            raise ValueError(
+                f"{self!r} reaches zero length at t = {self.zero_time():g} s, inside "
+                f"[0, t_end = {t_end:g}] s; the length must stay > 0 (choose t_end < "
+                f"{self.zero_time():g} s)"
+            )
+
+    def _t(self, t):
+        t = np.asarray(t, dtype=float)
+        if np.any(t >= self.zero_time()):
+            raise ValueError(
+                f"t must be < {self.zero_time():g} s, where the length of {self!r} reaches zero"
+            )
+        return t
+
+    def length(self, t):
+        """L(t), m."""
+        return self._length(self._t(t))
+
+    def rate(self, t):
+        """L̇(t), m/s."""
+        return self._rate(self._t(t))
+
+    def acceleration(self, t):
+        """L̈(t), m/s²."""
+        return self._acceleration(self._t(t))
+
+    def relative_rates(self, t):
+        """(L, L̇/L, L̈/L) at a time t already checked to be in range (the integrator's fast path)."""
+        L = self._length(t)
+        return L, self._rate(t) / L, self._acceleration(t) / L
+
+
+@dataclass(frozen=True)
+class Uniform(Schedule):
+    """L = L0 + V t (Eq. 9); V > 0 deploys, V < 0 retracts."""
+
+    L0: float
+    V: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "L0", validation.positive("L0", self.L0))
+        object.__setattr__(self, "V", validation.finite("V", self.V))
+
+    def zero_time(self):
+        return -self.L0 / self.V if self.V < 0 else np.inf
+
+    def _length(self, t):
+        return self.L0 + self.V * t
+
+    def _rate(self, t):
+        return self.V + 0.0 * t
+
+    def _acceleration(self, t):
+        return 0.0 * t
+
+
+@dataclass(frozen=True)
+class Exponential(Schedule):
+    """L = L0 exp(rate t): Eq. 17 with b = rate; Eq. 37 with c = -rate (rate < 0 retrieves)."""
+
+    L0: float
+    rate_constant: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "L0", validation.positive("L0", self.L0))
+        object.__setattr__(self, "rate_constant",
+                           validation.finite("rate_constant", self.rate_constant))
+
+    def _length(self, t):
+        return self.L0 * np.exp(self.rate_constant * t)
+
+    def _rate(self, t):
+        return self.rate_constant * self._length(t)
+
+    def _acceleration(self, t):
+        return self.rate_constant**2 * self._length(t)
+
+
+@dataclass(frozen=True)
+class SquareLinear(Schedule):
+    """L² = L0² + c t (Eq. 23); c > 0 deploys, c < 0 retracts."""
+
+    L0: float
+    c: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "L0", validation.positive("L0", self.L0))
+        object.__setattr__(self, "c", validation.finite("c", self.c))
+
+    def zero_time(self):
+        return -self.L0**2 / self.c if self.c < 0 else np.inf
+
+    def _length(self, t):
+        return np.sqrt(self.L0**2 + self.c * t)
+
+    def _rate(self, t):
+        return self.c / (2.0 * self._length(t))
+
+    def _acceleration(self, t):
+        return -self.c**2 / (4.0 * self._length(t) ** 3)

@@ -1,0 +1,64 @@
+"""Checks of user input that raise a ``ValueError`` naming the parameter and its allowed range."""
+
+import numbers
+
+import numpy as np
+
+
+def positive(name, value):
+    """Return ``value`` as a float, or raise unless it is a finite number > 0."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number > 0, got {value!r}")
+    value = float(value)
+    if not (np.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    return value
+
+
+def finite(name, value):
+    """Return ``value`` as a float, or raise unless it is a finite real number."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a finite real number, got {value!r}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be a finite real number, got {value!r}")
+    return value
+
+
+def count(name, value, upper):
+    """Return ``value`` as an int, or raise unless it is an integer in [1, upper]."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name} must be an integer in [1, {upper}], got {value!r}")
+    if not 1 <= value <= upper:
+        raise ValueError(f"{name} must be an integer in [1, {upper}], got {value}")
+    return int(value)
+
+
+def finite_vector(name, values):
+    """Return ``values`` as a 1-D float array with at least one entry, all finite."""
+    try:
+        array = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a 1-D sequence of finite numbers, got {values!r}") from None
+    if array.ndim != 1 or array.size == 0 or not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be a non-empty 1-D sequence of finite numbers, got {values!r}")
+    return array
+
+
+def times(t, t_end):
+    """Return ``t`` as a strictly increasing 1-D array inside [0, t_end], or raise."""
+    array = np.atleast_1d(finite_vector("t", np.atleast_1d(t)))
+    if np.any(np.diff(array) <= 0):
+        raise ValueError("t must be strictly increasing")
+    if array[0] < 0 or array[-1] > t_end:
+        raise ValueError(
+            f"t must lie in [0, t_end] = [0, {t_end:g}] s, got [{array[0]:g}, {array[-1]:g}]"
+        )
+    return array
+
+
+def all_finite(name, array):
+    """Return ``array`` unchanged, or raise if any entry is NaN or infinite."""
+    if not np.all(np.isfinite(array)):
+        raise FloatingPointError(f"{name} has non-finite values; the computation broke down")
+    return array
