@@ -1,0 +1,38 @@
+title: "appendage: vibrations of deploying appendages, rederived"
+author: the appendage team
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: [".venv", "_build", ".pytest_cache", "src", "tests", "benchmarks", ".ci",
+                   "README.md", "**/.ipynb_checkpoints", ".git"]
+
+execute:
+  execute_notebooks: force
+  timeout: 300
+  allow_errors: false
+  raise_on_error: true
+  stderr_output: warn
+
+parse:
+  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_download_button: false
+
+launch_buttons:
+  thebe: false
+  binderhub_url: ""
+  colab_url: ""
+
+sphinx:
+  extra_extensions:
+    - sphinx_mathjax_offline
+  config:
+    bibtex_reference_style: author_year
+    numfig: true
+    suppress_warnings: ["mystnb.unknown_mime_type"]

@@ -1,0 +1,11 @@
+format: jb-book
+root: book/index
+chapters:
+  - file: book/model
+  - file: book/uniform
+  - file: book/exponential
+  - file: book/square
+  - file: book/tether
+  - file: book/amplitude-laws
+  - file: book/errata
+  - file: book/references

@@ -1,0 +1,48 @@
+"""Command line: ``python -m appendage figures --out DIR`` writes Figs. 2-5 as PNG and SVG."""
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+
+def _writable_directory(path):
+    out = Path(path)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise argparse.ArgumentTypeError(f"cannot create the output directory {out}: {error}")
+    if not out.is_dir() or not os.access(out, os.W_OK):
+        raise argparse.ArgumentTypeError(f"the output directory {out} is not writable")
+    return out
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m appendage")
+    commands = parser.add_subparsers(dest="command", required=True)
+    figures = commands.add_parser("figures", help="write fig2..fig5 (PNG and SVG) to a directory")
+    figures.add_argument("--out", required=True, type=_writable_directory,
+                         help="the directory to write to (created if missing)")
+    args = parser.parse_args(argv)
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .comparison import compare
+    from .figures import PAPER_FIGURE, paper_figure
+    from .paper import paper_case
+
+    for name, number in PAPER_FIGURE.items():
+        fig = paper_figure(compare(paper_case(name)))
+        for suffix in ("png", "svg"):
+            path = args.out / f"fig{number}.{suffix}"
+            fig.savefig(path, dpi=150, metadata={"Date": None} if suffix == "svg" else None)
+            print(path)
+        plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,71 @@
+"""The data of Figs. 2-5: one case's numerical, exact-uncoupled and asymptotic solutions on shared
+time grids, and the errors between them."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .analytical import uncoupled
+from .cases import Case, Solution
+from .numerical import integrate, square_exact
+from .schedules import SquareLinear
+
+
+@dataclass(frozen=True, eq=False)
+class Comparison:
+    """Solutions of ``case``: ``numerical`` (coupled Eq. 7 / 35) and ``asymptotic`` on the dense grid
+    ``t``; ``bessel`` (exact uncoupled closed form) on the coarser grid ``t_sampled`` plus the dense
+    ``window`` (start, stop) that Figs. 2-5 zoom into; ``exact`` (Eq. 29, square-linear case only)
+    on ``t``."""
+
+    case: Case
+    t: np.ndarray
+    t_sampled: np.ndarray
+    window: tuple
+    numerical: Solution
+    asymptotic: Solution
+    bessel: Solution
+    exact: Solution | None
+
+    def on(self, solution, t):
+        """The deflection of ``solution`` at times ``t``, which must be on its grid."""
+        index = np.searchsorted(solution.t, t)
+        if not np.array_equal(solution.t[index], t):
+            raise ValueError("t must be times of the solution's own grid")
+        return solution.deflection[index]
+
+    def errors(self):
+        """|Δ deflection| on ``t_sampled`` (m): asymptotic - Bessel, Bessel - numerical and
+        asymptotic - numerical."""
+        t = self.t_sampled
+        num, bes, asy = (self.on(s, t) for s in (self.numerical, self.bessel, self.asymptotic))
+        return {"asymptotic - Bessel": np.abs(asy - bes), "Bessel - numerical": np.abs(bes - num),
+                "asymptotic - numerical": np.abs(asy - num)}
+
+    @property
+    def peak(self):
+        """The largest |deflection| of the numerical solution (m), the scale of relative errors."""
+        return float(np.abs(self.numerical.deflection).max())
+
+
+WINDOWS = {"uniform": (0.0, 1.0), "exponential": (0.0, 1.0), "square": (0.0, 1.0),
+           "tether": (4000.0, 5000.0)}
+"""The time window (s) each figure zooms into: a few periods of the fastest mode of the beams at
+the start; for the tether, the end of the retrieval, where the solutions part most."""
+
+
+def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, rtol=1e-9):
+    """Solve ``case`` every way the paper does, on the grids Figs. 2-5 are drawn on.
+
+    ``window`` defaults to ``WINDOWS[case.name]``, or the first 1 % of the case for other cases.
+    """
+    t_sampled = np.linspace(0.0, case.t_end, n_sampled)
+    start, stop = window or WINDOWS.get(case.name, (0.0, case.t_end / 100))
+    window = np.linspace(*case.times([start, stop]), n_window)
+    t = np.union1d(np.union1d(np.linspace(0.0, case.t_end, n_dense), t_sampled), window)
+    exact = square_exact(case, t) if isinstance(case.schedule, SquareLinear) else None
+    return Comparison(case=case, t=t, t_sampled=t_sampled, window=(start, stop),
+                      numerical=integrate(case, t, rtol=rtol),
+                      asymptotic=uncoupled(case, t, form="asymptotic"),
+                      bessel=uncoupled(case, np.union1d(window, t_sampled), form="bessel"),
+                      exact=exact)
