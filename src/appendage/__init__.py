@@ -1,7 +1,7 @@
 """appendage: vibrations of deploying spacecraft appendages, after "Approximate Solutions for
 Vibrations of Deploying Appendages". See the book for the derivations."""
 
-from .analytical import uncoupled
+from .analytical import bessel_arguments, uncoupled
 from .cases import Case, Solution
 from .matrices import beam_matrices, tether_matrices
 from .numerical import integrate, square_exact
@@ -12,6 +12,6 @@ from .systems import Beam, Tether
 
 __all__ = [
     "Beam", "CASE_NAMES", "Case", "Exponential", "Solution", "SquareLinear", "Tether", "Uniform",
-    "beam_matrices", "cantilever_roots", "cantilever_shape", "integrate", "paper_case",
+    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "integrate", "paper_case",
     "square_exact", "string_shape", "tether_matrices", "uncoupled",
 ]

@@ -186,6 +186,24 @@ def _square(case, t):
     return _cosine(case, t, amplitude, phase)
 
 
+def _bessel_form(case):
+    kind = (type(case.system), type(case.schedule))
+    if kind not in _BESSEL_FORMS:
+        known = ", ".join(f"{s.__name__} {a.__name__}" for a, s in _BESSEL_FORMS)
+        raise ValueError(f"the paper gives no Bessel form for a {kind[1].__name__} "
+                         f"{kind[0].__name__}; Bessel forms exist for: {known}")
+    _zeros_if_static(case)
+    return _BESSEL_FORMS[kind](case, case.n)
+
+
+def bessel_arguments(case, t):
+    """(ν, z): the orders ν_i (n,) and arguments z_i(t) (n, len(t)) of the Bessel functions in the
+    uncoupled closed form of ``case`` (β_i/L in Eq. 15, β_ie τ_e in Eq. 21, λ_i τ in Eq. 41).
+    The asymptotic forms are accurate where z_i ≫ max(1, ν_i²)."""
+    form = _bessel_form(case)
+    return form.nu.copy(), np.outer(form.kappa, form.w(case.times(t)))
+
+
 def uncoupled(case, t, form="bessel"):
     """The paper's uncoupled solution of ``case`` at times ``t``.
 
@@ -196,15 +214,9 @@ def uncoupled(case, t, form="bessel"):
     if form not in FORMS:
         raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}; got {form!r}")
     t = case.times(t)
-    _zeros_if_static(case)
-    kind = (type(case.system), type(case.schedule))
-    if kind == (Beam, SquareLinear):
+    if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
+        _zeros_if_static(case)
         f, fdot = _square(case, t)
-    elif kind in _BESSEL_FORMS:
-        bessel_form = _BESSEL_FORMS[kind](case, case.n)
-        f, fdot = (_bessel if form == "bessel" else _asymptotic)(case, t, bessel_form)
     else:
-        known = ", ".join(f"{s.__name__} {a.__name__}" for a, s in [*_BESSEL_FORMS, (Beam, SquareLinear)])
-        raise ValueError(f"the paper gives no closed form for a {kind[1].__name__} "
-                         f"{kind[0].__name__}; closed forms exist for: {known}")
+        f, fdot = (_bessel if form == "bessel" else _asymptotic)(case, t, _bessel_form(case))
     return Solution.of(case, t, f, fdot)

@@ -1,0 +1,71 @@
+"""Independent mpmath references shared by the tests: cantilever roots of Eq. 6c and shape functions
+of Eqs. 6a, 6b (textbook cosh/sinh form) and 34b, written without using the package."""
+
+from functools import lru_cache
+
+import mpmath
+import pytest
+
+_LOG10_E = 1 / mpmath.log(10)
+
+
+def _guard_digits(lam):
+    """Decimal digits lost where e^λ-sized terms cancel to O(1): about log10(cosh λ)."""
+    return int(lam * _LOG10_E) + 2
+
+
+@lru_cache(maxsize=None)
+def _mp_root(i):
+    """The i-th root of 1 + cosh(x) cos(x) = 0 (Eq. 6c) by mpmath.findroot from (i - 1/2)π.
+
+    At a fixed 40 digits the residual cannot resolve the root past the 18th mode: near the root
+    1 + cosh x cos x changes by cosh x ≈ e^x / 2 per unit of x, so the working precision is
+    40 digits plus log10(cosh x), and the residual must be below 1e-30 (tol bounds its square).
+    """
+    start = (i - mpmath.mpf(1) / 2) * mpmath.pi
+    with mpmath.workdps(40 + _guard_digits(start)):
+        return mpmath.findroot(lambda x: 1 + mpmath.cosh(x) * mpmath.cos(x), start,
+                               tol=mpmath.mpf(10) ** -60)
+
+
+# k-th derivatives of cos and sin, k = 0..4, written out.
+_COS = (mpmath.cos, lambda x: -mpmath.sin(x), lambda x: -mpmath.cos(x), mpmath.sin, mpmath.cos)
+_SIN = (mpmath.sin, mpmath.cos, lambda x: -mpmath.sin(x), lambda x: -mpmath.cos(x), mpmath.sin)
+
+
+def _mp_cantilever(i, xi, derivative=0):
+    """The textbook Eq. 6a, φ̂_i = cosh λξ - cos λξ - σ (sinh λξ - sin λξ) with σ of Eq. 6b, or its
+    ``derivative``-th ξ-derivative, in mpmath with the current precision's worth of significant
+    digits (the cancellation of the e^λ-sized hyperbolic terms is paid for by guard digits)."""
+    k = derivative
+    lam = _mp_root(i)
+    with mpmath.extradps(_guard_digits(lam)):
+        x = lam * mpmath.mpf(xi)
+        sigma = (mpmath.cosh(lam) + mpmath.cos(lam)) / (mpmath.sinh(lam) + mpmath.sin(lam))
+        cosh, sinh = (mpmath.cosh, mpmath.sinh) if k % 2 == 0 else (mpmath.sinh, mpmath.cosh)
+        value = lam**k * (cosh(x) - _COS[k](x) - sigma * (sinh(x) - _SIN[k](x)))
+    return +value
+
+
+def _mp_string(i, xi, derivative=0):
+    """Eq. 34b, φ_i = √2 sin(iπξ), or its ``derivative``-th ξ-derivative, in mpmath."""
+    k = i * mpmath.pi
+    return mpmath.sqrt(2) * k**derivative * _SIN[derivative](k * mpmath.mpf(xi))
+
+
+@pytest.fixture(scope="session")
+def mp_root():
+    """λ_i of Eq. 6c as an mpf with at least 40 significant digits."""
+    return _mp_root
+
+
+@pytest.fixture(scope="session")
+def mp_cantilever():
+    """φ̂_i^(k)(ξ) of Eq. 6a in mpmath, textbook cosh/sinh form."""
+    return _mp_cantilever
+
+
+@pytest.fixture(scope="session")
+def mp_string():
+    """φ_i^(k)(ξ) of Eq. 34b in mpmath."""
+    return _mp_string
