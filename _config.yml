@@ -3,7 +3,7 @@ author: the appendage team
 copyright: "2026"
 only_build_toc_files: true
 exclude_patterns: [".venv", "_build", ".pytest_cache", "src", "tests", "benchmarks", ".ci",
-                   "README.md", "**/.ipynb_checkpoints", ".git"]
+                   "README.md", "**/.ipynb_checkpoints", ".git", "book/_ext"]
 
 execute:
   execute_notebooks: force
@@ -31,7 +31,9 @@ launch_buttons:
 
 sphinx:
   extra_extensions:
-    - sphinx_mathjax_offline
+    - sphinx-mathjax-offline
+  local_extensions:
+    unique_scripts: book/_ext
   config:
     bibtex_reference_style: author_year
     numfig: true

@@ -1,17 +1,15 @@
 """Independent mpmath references shared by the tests: cantilever roots of Eq. 6c and shape functions
 of Eqs. 6a, 6b (textbook cosh/sinh form) and 34b, written without using the package."""
 
+import math
 from functools import lru_cache
 
 import mpmath
 import pytest
 
-_LOG10_E = 1 / mpmath.log(10)
-
-
 def _guard_digits(lam):
     """Decimal digits lost where e^λ-sized terms cancel to O(1): about log10(cosh λ)."""
-    return int(lam * _LOG10_E) + 2
+    return int(float(lam) / math.log(10)) + 2
 
 
 @lru_cache(maxsize=None)

@@ -1,0 +1,183 @@
+"""Bad input raises ValueError naming the offending parameter (reference: the documented ranges)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import appendage as ap
+
+BEAM = ap.Beam(3798, 0.599)
+TETHER = ap.Tether(550, 8.3e-3, 1.16e-3)
+
+
+def uniform_case():
+    return ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2], [0.025], 592)
+
+
+def square_case():
+    return ap.Case(BEAM, ap.SquareLinear(2, 38), [0.2], [0.95], 592)
+
+
+BAD_COUNTS = [0, -1, 51, 2.5, True, "3", None]
+
+
+@pytest.mark.parametrize("function", [ap.cantilever_roots, ap.beam_matrices, ap.tether_matrices])
+@pytest.mark.parametrize("n", BAD_COUNTS)
+def test_bad_mode_count(function, n):
+    with pytest.raises(ValueError, match=r"^n must be an integer in \[1, 50\]"):
+        function(n)
+
+
+@pytest.mark.parametrize("shape", [ap.cantilever_shape, ap.string_shape])
+@pytest.mark.parametrize("i", [0, 51, 1.5, True])
+def test_bad_mode_number(shape, i):
+    with pytest.raises(ValueError, match=r"^i must be an integer in \[1, 50\]"):
+        shape(i, 0.5)
+
+
+@pytest.mark.parametrize("shape", [ap.cantilever_shape, ap.string_shape])
+@pytest.mark.parametrize("derivative", [5, -1, 1.5, True])
+def test_bad_derivative(shape, derivative):
+    with pytest.raises(ValueError, match="^derivative must be one of 0, 1, 2, 3, 4"):
+        shape(1, 0.5, derivative)
+
+
+@pytest.mark.parametrize("shape", [ap.cantilever_shape, ap.string_shape])
+@pytest.mark.parametrize("xi", [-1e-9, 1.000001, [0.5, 2.0], math.nan, math.inf])
+def test_bad_xi(shape, xi):
+    with pytest.raises(ValueError, match=r"^xi must lie in \[0, 1\]"):
+        shape(1, xi)
+
+
+@pytest.mark.parametrize(("make", "name"), [
+    (lambda v: ap.Beam(v, 0.599), "EI"),
+    (lambda v: ap.Beam(3798, v), "m"),
+    (lambda v: ap.Tether(v, 8.3e-3, 1.16e-3), "ms"),
+    (lambda v: ap.Tether(550, v, 1.16e-3), "rho"),
+    (lambda v: ap.Tether(550, 8.3e-3, v), "Omega"),
+    (lambda v: ap.Uniform(v, 0.25), "L0"),
+    (lambda v: ap.Exponential(v, 7.29e-3), "L0"),
+    (lambda v: ap.SquareLinear(v, 38), "L0"),
+])
+@pytest.mark.parametrize("value", [0, -1.0, math.nan, math.inf, True, "1"])
+def test_parameters_must_be_positive(make, name, value):
+    with pytest.raises(ValueError, match=f"^{name} must be a (real|finite) number > 0"):
+        make(value)
+
+
+@pytest.mark.parametrize(("make", "name"), [
+    (lambda v: ap.Uniform(2, v), "V"),
+    (lambda v: ap.Exponential(2, v), "rate_constant"),
+    (lambda v: ap.SquareLinear(2, v), "c"),
+])
+@pytest.mark.parametrize("value", [math.nan, -math.inf, None])
+def test_rates_must_be_finite(make, name, value):
+    with pytest.raises(ValueError, match=f"^{name} must be a finite real number"):
+        make(value)
+
+
+@pytest.mark.parametrize(("schedule", "t_end", "zero"), [
+    (ap.Uniform(2, -0.25), 10, "8"),
+    (ap.SquareLinear(2, -1), 5, "4"),
+    (ap.Uniform(2, -0.25), 8, "8"),
+])
+def test_case_length_reaches_zero(schedule, t_end, zero):
+    with pytest.raises(ValueError, match=f"reaches zero length at t = {zero} s"):
+        ap.Case(BEAM, schedule, [0.2], [0.0], t_end)
+
+
+def test_case_length_stays_positive_just_before_zero():
+    case = ap.Case(BEAM, ap.Uniform(2, -0.25), [0.2], [0.0], 7.9)
+    assert case.schedule.length(7.9) > 0
+
+
+@pytest.mark.parametrize(("f0", "fdot0", "name"), [
+    ([0.2, 0.03], [0.025], "fdot0 must have the length of f0"),
+    ([0.2], [0.025, 0.0], "fdot0 must have the length of f0"),
+    ([], [], "f0 must be a non-empty"),
+    ([0.2, math.nan], [0.0, 0.0], "f0 must be a non-empty"),
+    ([0.2], [math.nan], "fdot0 must be a non-empty"),
+    ([[0.2]], [[0.0]], "f0 must be a non-empty"),
+    ([0.1] * 21, [0.0] * 21, r"len\(f0\) must be an integer in \[1, 20\]"),
+])
+def test_case_initial_conditions(f0, fdot0, name):
+    with pytest.raises(ValueError, match=f"^{name}"):
+        ap.Case(BEAM, ap.Uniform(2, 0.25), f0, fdot0, 592)
+
+
+@pytest.mark.parametrize("t_end", [0, -1, math.nan])
+def test_case_t_end(t_end):
+    with pytest.raises(ValueError, match="^t_end must be a finite number > 0"):
+        ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2], [0.0], t_end)
+
+
+BAD_TIMES = [
+    ([0.0, 600.0], r"^t must lie in \[0, t_end\]"),
+    ([-1.0, 1.0], r"^t must lie in \[0, t_end\]"),
+    ([0.0, 2.0, 1.0], "^t must be strictly increasing"),
+    ([0.0, 1.0, 1.0], "^t must be strictly increasing"),
+    ([0.0, math.nan], "^t must be a non-empty 1-D sequence of finite numbers"),
+    ([], "^t must be a non-empty 1-D sequence of finite numbers"),
+]
+SOLVERS = [ap.integrate, ap.uncoupled, ap.square_exact]
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize(("t", "message"), BAD_TIMES)
+def test_bad_times(solver, t, message):
+    with pytest.raises(ValueError, match=message):
+        solver(square_case(), t)
+
+
+def test_unknown_paper_case():
+    with pytest.raises(ValueError,
+                       match="^name must be one of 'uniform', 'exponential', 'square', 'tether'"):
+        ap.paper_case("linear")
+
+
+def test_uncoupled_unknown_form():
+    with pytest.raises(ValueError, match="^form must be one of 'bessel', 'asymptotic'; got 'other'"):
+        ap.uncoupled(uniform_case(), [0.0, 1.0], form="other")
+
+
+@pytest.mark.parametrize("schedule", [ap.Uniform(2, 0.25), ap.SquareLinear(2, 38)])
+def test_uncoupled_without_closed_form(schedule):
+    case = ap.Case(TETHER, schedule, [50.0], [0.0], 100)
+    with pytest.raises(ValueError, match=rf"no \w+ form for a {type(schedule).__name__} Tether"):
+        ap.uncoupled(case, [0.0, 1.0])
+
+
+@pytest.mark.parametrize("schedule", [ap.Uniform(2, 0), ap.Exponential(2, 0),
+                                      ap.SquareLinear(2, 0)])
+def test_uncoupled_static_length(schedule):
+    case = ap.Case(BEAM, schedule, [0.2], [0.0], 10)
+    with pytest.raises(ValueError, match="need a moving length"):
+        ap.uncoupled(case, [0.0, 1.0])
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"n": 0}, r"^n must be an integer in \[1, 20\]"),
+    ({"n": 21}, r"^n must be an integer in \[1, 20\]"),
+    ({"n": 2.0}, r"^n must be an integer in \[1, 20\]"),
+    ({"n": True}, r"^n must be an integer in \[1, 20\]"),
+    ({"n": 2}, "^n must be at least the case's 3 modes"),
+    ({"method": "Euler"}, "^method must be one of RK45, RK23, DOP853, Radau, BDF, LSODA"),
+    ({"rtol": 0.0}, "^rtol must be a finite number > 0"),
+    ({"rtol": -1e-8}, "^rtol must be a finite number > 0"),
+    ({"atol": 0.0}, "^atol must be a finite number > 0"),
+])
+def test_integrate_arguments(kwargs, message):
+    case = ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2, 0.03, 0.007], [0.025, 0.0, 0.0], 592)
+    with pytest.raises(ValueError, match=message):
+        ap.integrate(case, [0.0, 1.0], **kwargs)
+
+
+@pytest.mark.parametrize("case", [
+    ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2], [0.025], 592),
+    ap.Case(BEAM, ap.Exponential(2, 7.29e-3), [0.2], [0.0], 592),
+    ap.Case(TETHER, ap.SquareLinear(2, 38), [0.2], [0.0], 592),
+])
+def test_square_exact_needs_square_beam(case):
+    with pytest.raises(ValueError, match="^square_exact needs a Beam case with a SquareLinear"):
+        ap.square_exact(case, np.linspace(0, 1, 3))
