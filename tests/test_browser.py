@@ -23,7 +23,8 @@ STATUS = """() => {
   return {
     mathjax: typeof window.MathJax === 'object' && !!window.MathJax.startup,
     math: math.length,
-    untypeset: math.filter(e => !e.querySelector('mjx-container')).map(e => e.textContent.slice(0, 60)),
+    untypeset: math.filter(e => !e.querySelector('mjx-container'))
+                   .map(e => e.textContent.slice(0, 60)),
     brokenImages: [...document.images].filter(i => !(i.complete && i.naturalWidth > 0))
                                       .map(i => i.getAttribute('src')),
     ids: [...document.querySelectorAll('[id]')].map(e => e.id),
@@ -60,7 +61,7 @@ def visited():
                 "() => !document.querySelector('.math') || (window.MathJax && MathJax.startup"
                 " && MathJax.startup.promise && document.querySelector('mjx-container'))",
                 timeout=20_000)
-            page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+            page.evaluate("() => window.MathJax && MathJax.startup && MathJax.startup.promise")
             status = page.evaluate(STATUS)
             status["errors"] = errors
             # the root index.html redirects to the root page: check what the browser shows
@@ -106,13 +107,14 @@ def test_internal_links_resolve(visited):
             target = (path.parent / unquote(url.path)).resolve() if url.path else path.resolve()
             if not target.exists():
                 broken.append(f"{path.name} -> {href}")
-            elif url.fragment and target.suffix == ".html" and target in ids:
-                if url.fragment not in ids[target]:
-                    broken.append(f"{path.name} -> {href} (no such anchor)")
+            elif (url.fragment and target.suffix == ".html" and target in ids
+                  and url.fragment not in ids[target]):
+                broken.append(f"{path.name} -> {href} (no such anchor)")
     assert not broken, "broken internal links:\n" + "\n".join(broken)
 
 
 def test_no_cdn_scripts():
     for path in _pages():
         html = path.read_text(encoding="utf-8")
-        assert not re.search(r"<script[^>]+src=\"https?://", html), f"{path.name} loads a remote script"
+        remote = re.search(r"<script[^>]+src=\"https?://", html)
+        assert not remote, f"{path.name} loads a remote script"

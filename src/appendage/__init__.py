@@ -12,6 +12,7 @@ from .systems import Beam, Tether
 
 __all__ = [
     "Beam", "CASE_NAMES", "Case", "Exponential", "Solution", "SquareLinear", "Tether", "Uniform",
-    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "integrate", "paper_case",
+    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "integrate",
+    "paper_case",
     "square_exact", "string_shape", "tether_matrices", "uncoupled",
 ]

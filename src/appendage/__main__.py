@@ -11,7 +11,8 @@ def _writable_directory(path):
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise argparse.ArgumentTypeError(f"cannot create the output directory {out}: {error}")
+        raise argparse.ArgumentTypeError(
+            f"cannot create the output directory {out}: {error}") from None
     if not out.is_dir() or not os.access(out, os.W_OK):
         raise argparse.ArgumentTypeError(f"the output directory {out} is not writable")
     return out

@@ -45,7 +45,8 @@ class _BesselForm:
 
 
 def _uniform_beam(case, n):
-    """Eq. 15: f_i = τ^(1/2) Z_ν(β_i/τ), τ = L, β_i = (EI λ_i⁴ / m V²)^(1/2), ν = (1+4B_ii)^(1/2)/2."""
+    """Eq. 15: f_i = τ^(1/2) Z_ν(β_i/τ), τ = L, β_i = (EI λ_i⁴ / m V²)^(1/2),
+    ν = (1 + 4B_ii)^(1/2) / 2."""
     _, B = case.system.matrices(n)
     k, _ = case.system.stiffness_law(n)
     s = case.schedule

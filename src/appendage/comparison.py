@@ -13,10 +13,10 @@ from .schedules import SquareLinear
 
 @dataclass(frozen=True, eq=False)
 class Comparison:
-    """Solutions of ``case``: ``numerical`` (coupled Eq. 7 / 35) and ``asymptotic`` on the dense grid
-    ``t``; ``bessel`` (exact uncoupled closed form) on the coarser grid ``t_sampled`` plus the dense
-    ``window`` (start, stop) that Figs. 2-5 zoom into; ``exact`` (Eq. 29, square-linear case only)
-    on ``t``."""
+    """Solutions of ``case``: ``numerical`` (coupled Eq. 7 / 35) and ``asymptotic`` on the dense
+    grid ``t``; ``bessel`` (exact uncoupled closed form) on the coarser grid ``t_sampled`` plus a
+    dense grid in the ``window`` (start, stop) that Figs. 2-5 zoom into; ``exact`` (Eq. 29,
+    square-linear case only) on ``t``."""
 
     case: Case
     t: np.ndarray

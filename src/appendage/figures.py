@@ -53,7 +53,7 @@ def error_axes(ax, comparison):
     """Plot |Δ deflection| between the solutions of ``comparison`` against time, log scale."""
     styles = (dict(color="black", linestyle="-"), dict(color="0.45", linestyle="--"),
               dict(color="0.2", linestyle=":"))
-    for (label, error), style in zip(comparison.errors().items(), styles):
+    for (label, error), style in zip(comparison.errors().items(), styles, strict=True):
         ax.semilogy(comparison.t_sampled, np.maximum(error, 1e-16), label=label, linewidth=1.0,
                     **style)
     ax.set_xlabel("time t (s)")

@@ -1,6 +1,6 @@
 """Galerkin matrices A and B of Eqs. 8a, 8b (beam) and 36a, 36b (tether) for any n ≤ 50."""
 
-from functools import lru_cache
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -29,7 +29,7 @@ def _moment(left, right, power):
     return (left * (w * (1.0 - xi) ** power)) @ right.T
 
 
-@lru_cache(maxsize=None)
+@cache
 def _beam(n):
     phi, dphi = _table(cantilever_shape, n, 0), _table(cantilever_shape, n, 1)
     eye = np.eye(n)
@@ -38,7 +38,7 @@ def _beam(n):
     return A, B
 
 
-@lru_cache(maxsize=None)
+@cache
 def _tether(n):
     phi, dphi, ddphi = (_table(string_shape, n, k) for k in (0, 1, 2))
     A = _moment(phi, dphi, 1)

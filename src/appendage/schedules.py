@@ -1,4 +1,5 @@
-"""Length laws L(t) with L̇ and L̈: uniform (Eq. 9), exponential (Eqs. 17, 37), square-linear (Eq. 23)."""
+"""Length laws L(t) with their rates L̇, L̈: uniform (Eq. 9), exponential (Eqs. 17, 37) and
+square-linear (Eq. 23)."""
 
 from dataclasses import dataclass
 

@@ -1,6 +1,6 @@
-"""Shape functions: cantilever roots (Eq. 6c), cantilever shapes (Eq. 6a), string shapes (Eq. 34b)."""
+"""Shape functions: cantilever roots (Eq. 6c) and shapes (Eq. 6a), string shapes (Eq. 34b)."""
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 from scipy.optimize import brentq
@@ -24,7 +24,7 @@ def _check_derivative(derivative):
     return int(derivative)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _root(i):
     # 1 + cosh(x) cos(x) = 0 is cos(x) + 1/cosh(x) = 0, whose i-th root lies in ((i-1)pi, i pi);
     # the second form stays O(1) where cosh overflows the first one's precision.

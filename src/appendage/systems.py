@@ -41,7 +41,7 @@ class Beam:
         return _stiffness(self, L, n)
 
     def displacement(self, f, L, xi):
-        """u(ξL, t) = L^(-1/2) Σ f_i φ̂_i(ξ) (Eqs. 5a, 6a) for modal coordinates f of shape (n, ...)."""
+        """u(ξL, t) = L^(-1/2) Σ f_i φ̂_i(ξ) (Eqs. 5a, 6a), modal coordinates f of shape (n, ...)."""
         shapes = np.array([cantilever_shape(i, xi) for i in range(1, len(f) + 1)])
         return np.tensordot(shapes, f, axes=(0, 0)) / np.sqrt(L)
 
@@ -81,6 +81,6 @@ class Tether:
         return _stiffness(self, L, n)
 
     def displacement(self, f, L, xi):
-        """u(ξL, t) = Σ f_i √2 sin(iπξ) (Eqs. 34a, 34b) for modal coordinates f of shape (n, ...)."""
+        """u(ξL, t) = Σ f_i √2 sin(iπξ) (Eqs. 34a, 34b), modal coordinates f of shape (n, ...)."""
         shapes = np.array([string_shape(i, xi) for i in range(1, len(f) + 1)])
         return np.tensordot(shapes, f, axes=(0, 0))

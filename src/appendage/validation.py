@@ -36,12 +36,13 @@ def count(name, value, upper):
 
 def finite_vector(name, values):
     """Return ``values`` as a 1-D float array with at least one entry, all finite."""
+    message = f"{name} must be a non-empty 1-D sequence of finite numbers, got {values!r}"
     try:
         array = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a 1-D sequence of finite numbers, got {values!r}") from None
+        raise ValueError(message) from None
     if array.ndim != 1 or array.size == 0 or not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be a non-empty 1-D sequence of finite numbers, got {values!r}")
+        raise ValueError(message)
     return array
 
 
