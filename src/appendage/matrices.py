@@ -3,6 +3,7 @@
 from functools import cache, lru_cache
 
 import numpy as np
+from scipy.special import roots_legendre
 
 from . import validation
 from .shapes import MAX_MODES, cantilever_shape, string_shape
@@ -14,7 +15,8 @@ oscillations and boundary layers of width 1/λ_50 ≈ 0.006) to round-off."""
 
 @lru_cache(maxsize=1)
 def _gauss():
-    x, w = np.polynomial.legendre.leggauss(_NODES)
+    # numpy.s leggauss solves a dense 400 x 400 eigenproblem, seconds with threaded BLAS here
+    x, w = roots_legendre(_NODES)
     return (x + 1.0) / 2.0, w / 2.0
 
 
