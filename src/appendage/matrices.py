@@ -15,7 +15,7 @@ oscillations and boundary layers of width 1/λ_50 ≈ 0.006) to round-off."""
 
 @lru_cache(maxsize=1)
 def _gauss():
-    # numpy.s leggauss solves a dense 400 x 400 eigenproblem, seconds with threaded BLAS here
+    # numpy's leggauss solves a dense 400 x 400 eigenproblem: seconds with threaded BLAS here
     x, w = roots_legendre(_NODES)
     return (x + 1.0) / 2.0, w / 2.0
 
