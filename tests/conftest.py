@@ -2,17 +2,18 @@
 of Eqs. 6a, 6b (textbook cosh/sinh form) and 34b, written without using the package."""
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import mpmath
 import pytest
+
 
 def _guard_digits(lam):
     """Decimal digits lost where e^λ-sized terms cancel to O(1): about log10(cosh λ)."""
     return int(float(lam) / math.log(10)) + 2
 
 
-@lru_cache(maxsize=None)
+@cache
 def _mp_root(i):
     """The i-th root of 1 + cosh(x) cos(x) = 0 (Eq. 6c) by mpmath.findroot from (i - 1/2)π.
 

@@ -86,5 +86,5 @@ def test_tether_closed_form_diagonals():
 def test_leading_block(matrices):
     """Reference: the Galerkin entries do not depend on n, so n = 3 is the leading block of
     n = 50."""
-    for small, large in zip(matrices(3), matrices(50)):
+    for small, large in zip(matrices(3), matrices(50), strict=True):
         np.testing.assert_allclose(small, large[:3, :3], rtol=0, atol=1e-14 * np.abs(large).max())

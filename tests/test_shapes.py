@@ -48,7 +48,7 @@ def test_cantilever_boundary_conditions():
     """Reference: clamped root φ̂(0) = φ̂'(0) = 0, free tip φ̂''(1) = φ̂'''(1) = 0 (each derivative
     scaled by λ_i^k)."""
     lam = ap.cantilever_roots(50)
-    for i, lam_i in zip(MODES, lam):
+    for i, lam_i in zip(MODES, lam, strict=True):
         for xi, k in ((0.0, 0), (0.0, 1), (1.0, 2), (1.0, 3)):
             assert abs(ap.cantilever_shape(i, xi, k)) / lam_i**k < 1e-11, (i, xi, k)
 
@@ -57,7 +57,7 @@ def test_cantilever_fourth_derivative():
     """Reference: the beam equation of the cantilever mode, φ̂'''' = λ⁴ φ̂."""
     xi = np.linspace(0, 1, 101)
     lam = ap.cantilever_roots(50)
-    for i, lam_i in zip(MODES, lam):
+    for i, lam_i in zip(MODES, lam, strict=True):
         fourth = ap.cantilever_shape(i, xi, 4) / lam_i**4
         np.testing.assert_allclose(fourth, ap.cantilever_shape(i, xi), rtol=0, atol=1e-11)
 

@@ -25,6 +25,7 @@ BAD_COUNTS = [0, -1, 51, 2.5, True, "3", None]
 @pytest.mark.parametrize("function", [ap.cantilever_roots, ap.beam_matrices, ap.tether_matrices])
 @pytest.mark.parametrize("n", BAD_COUNTS)
 def test_bad_mode_count(function, n):
+    """Reference: n is an integer in [1, 50] (shapes.MAX_MODES); bools and floats are not."""
     with pytest.raises(ValueError, match=r"^n must be an integer in \[1, 50\]"):
         function(n)
 
@@ -32,6 +33,7 @@ def test_bad_mode_count(function, n):
 @pytest.mark.parametrize("shape", [ap.cantilever_shape, ap.string_shape])
 @pytest.mark.parametrize("i", [0, 51, 1.5, True])
 def test_bad_mode_number(shape, i):
+    """Reference: the mode number i is an integer in [1, 50]."""
     with pytest.raises(ValueError, match=r"^i must be an integer in \[1, 50\]"):
         shape(i, 0.5)
 
@@ -39,6 +41,7 @@ def test_bad_mode_number(shape, i):
 @pytest.mark.parametrize("shape", [ap.cantilever_shape, ap.string_shape])
 @pytest.mark.parametrize("derivative", [5, -1, 1.5, True])
 def test_bad_derivative(shape, derivative):
+    """Reference: derivatives 0..4 are available."""
     with pytest.raises(ValueError, match="^derivative must be one of 0, 1, 2, 3, 4"):
         shape(1, 0.5, derivative)
 
@@ -46,6 +49,7 @@ def test_bad_derivative(shape, derivative):
 @pytest.mark.parametrize("shape", [ap.cantilever_shape, ap.string_shape])
 @pytest.mark.parametrize("xi", [-1e-9, 1.000001, [0.5, 2.0], math.nan, math.inf])
 def test_bad_xi(shape, xi):
+    """Reference: ξ = y/L lies in [0, 1]."""
     with pytest.raises(ValueError, match=r"^xi must lie in \[0, 1\]"):
         shape(1, xi)
 
@@ -62,6 +66,7 @@ def test_bad_xi(shape, xi):
 ])
 @pytest.mark.parametrize("value", [0, -1.0, math.nan, math.inf, True, "1"])
 def test_parameters_must_be_positive(make, name, value):
+    """Reference: stiffness, masses, orbital rate and initial length are finite and > 0."""
     with pytest.raises(ValueError, match=f"^{name} must be a (real|finite) number > 0"):
         make(value)
 
@@ -73,6 +78,7 @@ def test_parameters_must_be_positive(make, name, value):
 ])
 @pytest.mark.parametrize("value", [math.nan, -math.inf, None])
 def test_rates_must_be_finite(make, name, value):
+    """Reference: V, b (or -c) and c are finite reals of either sign."""
     with pytest.raises(ValueError, match=f"^{name} must be a finite real number"):
         make(value)
 
@@ -83,11 +89,13 @@ def test_rates_must_be_finite(make, name, value):
     (ap.Uniform(2, -0.25), 8, "8"),
 ])
 def test_case_length_reaches_zero(schedule, t_end, zero):
+    """Reference: L = 2 - 0.25 t reaches 0 at t = 8 s; L² = 4 - t at t = 4 s (Eqs. 9, 23)."""
     with pytest.raises(ValueError, match=f"reaches zero length at t = {zero} s"):
         ap.Case(BEAM, schedule, [0.2], [0.0], t_end)
 
 
 def test_case_length_stays_positive_just_before_zero():
+    """Reference: L = 2 - 0.25 t > 0 on [0, 7.9] s, so the case is accepted."""
     case = ap.Case(BEAM, ap.Uniform(2, -0.25), [0.2], [0.0], 7.9)
     assert case.schedule.length(7.9) > 0
 
@@ -102,12 +110,14 @@ def test_case_length_stays_positive_just_before_zero():
     ([0.1] * 21, [0.0] * 21, r"len\(f0\) must be an integer in \[1, 20\]"),
 ])
 def test_case_initial_conditions(f0, fdot0, name):
+    """Reference: f0, fdot0 are equal-length, non-empty 1-D finite vectors of at most 20 modes."""
     with pytest.raises(ValueError, match=f"^{name}"):
         ap.Case(BEAM, ap.Uniform(2, 0.25), f0, fdot0, 592)
 
 
 @pytest.mark.parametrize("t_end", [0, -1, math.nan])
 def test_case_t_end(t_end):
+    """Reference: t_end is finite and > 0."""
     with pytest.raises(ValueError, match="^t_end must be a finite number > 0"):
         ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2], [0.0], t_end)
 
@@ -126,23 +136,29 @@ SOLVERS = [ap.integrate, ap.uncoupled, ap.square_exact]
 @pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize(("t", "message"), BAD_TIMES)
 def test_bad_times(solver, t, message):
+    """Reference: output times are finite, strictly increasing, inside [0, t_end]."""
     with pytest.raises(ValueError, match=message):
         solver(square_case(), t)
 
 
 def test_unknown_paper_case():
+    """Reference: the paper has four cases (paper.CASE_NAMES)."""
     with pytest.raises(ValueError,
                        match="^name must be one of 'uniform', 'exponential', 'square', 'tether'"):
         ap.paper_case("linear")
 
 
 def test_uncoupled_unknown_form():
-    with pytest.raises(ValueError, match="^form must be one of 'bessel', 'asymptotic'; got 'other'"):
+    """Reference: the two forms, Bessel and asymptotic."""
+    with pytest.raises(ValueError,
+                       match="^form must be one of 'bessel', 'asymptotic'; got 'other'"):
         ap.uncoupled(uniform_case(), [0.0, 1.0], form="other")
 
 
 @pytest.mark.parametrize("schedule", [ap.Uniform(2, 0.25), ap.SquareLinear(2, 38)])
 def test_uncoupled_without_closed_form(schedule):
+    """Reference: the paper's closed forms are for beams (uniform, exponential, square) and the
+    exponentially moving tether only."""
     case = ap.Case(TETHER, schedule, [50.0], [0.0], 100)
     with pytest.raises(ValueError, match=rf"no \w+ form for a {type(schedule).__name__} Tether"):
         ap.uncoupled(case, [0.0, 1.0])
@@ -151,6 +167,7 @@ def test_uncoupled_without_closed_form(schedule):
 @pytest.mark.parametrize("schedule", [ap.Uniform(2, 0), ap.Exponential(2, 0),
                                       ap.SquareLinear(2, 0)])
 def test_uncoupled_static_length(schedule):
+    """Reference: the closed forms' arguments divide by the rate, so a fixed length has none."""
     case = ap.Case(BEAM, schedule, [0.2], [0.0], 10)
     with pytest.raises(ValueError, match="need a moving length"):
         ap.uncoupled(case, [0.0, 1.0])
@@ -168,6 +185,7 @@ def test_uncoupled_static_length(schedule):
     ({"atol": 0.0}, "^atol must be a finite number > 0"),
 ])
 def test_integrate_arguments(kwargs, message):
+    """Reference: 1 <= case.n <= n <= 20, a solve_ivp method, rtol and atol > 0."""
     case = ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2, 0.03, 0.007], [0.025, 0.0, 0.0], 592)
     with pytest.raises(ValueError, match=message):
         ap.integrate(case, [0.0, 1.0], **kwargs)
@@ -179,5 +197,6 @@ def test_integrate_arguments(kwargs, message):
     ap.Case(TETHER, ap.SquareLinear(2, 38), [0.2], [0.0], 592),
 ])
 def test_square_exact_needs_square_beam(case):
+    """Reference: Eq. 29 holds only for a beam with L² = L_i² + ct (Eq. 23)."""
     with pytest.raises(ValueError, match="^square_exact needs a Beam case with a SquareLinear"):
         ap.square_exact(case, np.linspace(0, 1, 3))

@@ -1,5 +1,6 @@
 """Shape functions: cantilever roots (Eq. 6c) and shapes (Eq. 6a), string shapes (Eq. 34b)."""
 
+import numbers
 from functools import cache
 
 import numpy as np
@@ -19,7 +20,8 @@ def _check_xi(xi):
 
 
 def _check_derivative(derivative):
-    if isinstance(derivative, bool) or derivative not in (0, 1, 2, 3, 4):
+    if not isinstance(derivative, numbers.Integral) or isinstance(derivative, bool) \
+            or derivative not in (0, 1, 2, 3, 4):
         raise ValueError(f"derivative must be one of 0, 1, 2, 3, 4, got {derivative!r}")
     return int(derivative)
 
@@ -43,7 +45,8 @@ def _coefficients(lam):
 
     With E = exp(-λ), Eq. 6a is
         φ̂(ξ) = a e^{-λξ} + b e^{-λ(1-ξ)} - cos λξ + σ sin λξ,
-    where σ = (1 + E² + 2E cos λ) / (1 - E² + 2E sin λ) is Eq. 6b divided by cosh λ,
+    where σ = (1 + E² + 2E cos λ) / (1 - E² + 2E sin λ) is Eq. 6b's σ with its numerator and
+    denominator divided by cosh λ,
     a = (1 + σ)/2 and b = (sin λ - cos λ - E) / (1 - E² + 2E sin λ) is (1 - σ) e^λ / 2.
     No term grows with λ, so the form keeps full precision for every mode (the textbook
     cosh/sinh form cancels e^λ-sized terms and loses all digits past about the 15th mode).
