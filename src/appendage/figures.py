@@ -12,7 +12,7 @@ PAPER_FIGURE = {"uniform": 2, "exponential": 3, "square": 4, "tether": 5}
 _WHERE = {"Beam": "tip deflection u(L, t)", "Tether": "midpoint deflection u(L/2, t)"}
 _STYLE = {
     "numerical": dict(color="black", linestyle="-", linewidth=1.0),
-    "exact": dict(color="0.45", linestyle=(0, (1, 1)), linewidth=1.6),
+    "exact": dict(color="0.65", linestyle=(0, (6, 2, 1, 2)), linewidth=2.0),
     "bessel": dict(color="0.45", linestyle=(0, (1, 1)), linewidth=1.6),
     "asymptotic": dict(color="0.3", linestyle="--", linewidth=1.0),
 }

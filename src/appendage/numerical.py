@@ -2,7 +2,7 @@
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.linalg import expm
+from scipy.linalg import eig, solve
 
 from . import validation
 from .cases import Solution
@@ -72,7 +72,9 @@ def square_exact(case, t):
 
     With s = ln L² (Eq. 27a) and q = (f, df/ds), dq/ds = H q (Eq. 28) with the constant
     H = [[0, 1], [-D, 1 - A]] and D = (EI/mc²) diag(λ⁴) - (A + B)/4, so that
-    q(s) = exp(H (s - s_0)) q(s_0) with s_0 = ln L_i², not 0; df/ds = (L²/c) ḟ.
+    q(s) = exp(H (s - s_0)) q(s_0) with s_0 = ln L_i², not 0; df/ds = (L²/c) ḟ. The exponential
+    is applied through the eigen-decomposition H = V diag(μ) V⁻¹ (as the paper suggests), once
+    for all times.
     """
     if not isinstance(case.system, Beam) or not isinstance(case.schedule, SquareLinear):
         raise ValueError("square_exact needs a Beam case with a SquareLinear schedule (Eq. 23)")
@@ -83,8 +85,9 @@ def square_exact(case, t):
     D = np.diag(case.system.stiffness(1.0, n)) / c**2 - (A + B) / 4.0
     eye = np.eye(n)
     H = np.block([[np.zeros((n, n)), eye], [-D, eye - A]])
+    mu, V = eig(H)
     L = case.schedule.length(t)
     ds = np.log(L**2) - np.log(L0**2)
-    q0 = np.concatenate([f0, L0**2 / c * fdot0])
-    q = np.einsum("kij,j->ik", expm(ds[:, None, None] * H), q0)
+    modal = solve(V, np.concatenate([f0, L0**2 / c * fdot0]))
+    q = (V @ (np.exp(np.outer(mu, ds)) * modal[:, None])).real
     return Solution.of(case, t, q[:n], q[n:] * c / L**2)
