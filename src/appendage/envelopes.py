@@ -1,0 +1,129 @@
+"""Amplitude envelopes of solutions, to test the paper's laws u ∝ L^(1/2) (beam, Eqs. 16b, 22b, 32)
+and u ∝ L^(-1/4) (tether, Eqs. 42, 43).
+
+``modal_amplitude`` gives each mode's adiabatic (WKB) amplitude from f and ḟ, ``fit_exponent``
+the power of L that fits an amplitude, ``peak_envelope`` the local maxima of a deflection (a
+second estimate that needs no model of the modes).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import find_peaks
+from scipy.stats import linregress
+
+from .cases import Case, Solution
+
+
+@dataclass(frozen=True, eq=False)
+class ModalAmplitude:
+    """Per-mode envelopes of a solution, each of shape (n, len(t)) except ``t`` and ``length``.
+
+    ``omega``: instantaneous frequency ω_i = C_ii(L)^(1/2) (rad/s); ``slowness``: the WKB small
+    parameter |L̇/L| / ω_i; ``modal``: a_i = (f_i² + (ḟ_i/ω_i)²)^(1/2), in the units of f_i;
+    ``deflection``: a_i |φ_i(ξ_obs, L)|, the amplitude of mode i's share of ``Solution.deflection``
+    (tip of a beam, midpoint of a tether), m.
+    """
+
+    t: np.ndarray
+    length: np.ndarray
+    omega: np.ndarray
+    slowness: np.ndarray
+    modal: np.ndarray
+    deflection: np.ndarray
+
+
+@dataclass(frozen=True)
+class ExponentFit:
+    """A power law amplitude ≈ exp(intercept) L^exponent fitted in log-log: ``exponent`` with its
+    standard error ``stderr``, and ``max_deviation`` = max |ln amplitude - fit| (the largest
+    relative departure of the amplitude from the power law, to first order)."""
+
+    exponent: float
+    stderr: float
+    intercept: float
+    max_deviation: float
+
+
+def modal_amplitude(case, solution):
+    """The adiabatic amplitude of each mode of ``solution`` (a solution of ``case``).
+
+    a_i(t) = (f_i² + (ḟ_i/ω_i)²)^(1/2) with ω_i(t)² = C_ii(L) (Eq. 8c for a beam, Eq. 36c with
+    T = 3 m_s Ω² L for a tether). Why it is smooth: where ω_i changes little over a period
+    (|L̇/L| ≪ ω_i, the large Bessel arguments of Eqs. 15, 21, 41), the WKB solution of the
+    mode's equation (Eq. 7 or 35 without coupling) is f_i ≈ Q(t) cos θ(t) with θ̇ = ω_i and Q
+    slowly varying, so ḟ_i ≈ -Q ω_i sin θ and a_i ≈ Q: the oscillation cancels and a_i follows
+    the envelope (Q ∝ L in Eqs. 16a, 22a, 31; Q ∝ L^(-1/4) in Eq. 42), with a ripple of relative
+    size of order |L̇/L| / ω_i (``slowness``).
+
+    In deflection units the share of mode i at the observed point is a_i |φ_i(ξ, L)|: for a beam
+    a_i L^(-1/2) |φ̂_i(1)| (Eqs. 5a, 6a), for a tether a_i |√2 sin(iπ/2)| (Eqs. 34a, 34b), which
+    vanishes for even i (a node at the midpoint).
+    """
+    if not isinstance(case, Case):
+        raise ValueError(f"case must be an appendage Case, got {case!r}")
+    if not isinstance(solution, Solution):
+        raise ValueError(f"solution must be an appendage Solution, got {solution!r}")
+    f, fdot = np.asarray(solution.f, dtype=float), np.asarray(solution.fdot, dtype=float)
+    length = np.asarray(solution.length, dtype=float)
+    if f.ndim != 2 or fdot.shape != f.shape or length.shape != (f.shape[1],):
+        raise ValueError("solution must have f and fdot of shape (n, len(t)) and length of "
+                         f"shape (len(t),); got {f.shape}, {fdot.shape}, {length.shape}")
+    if not np.all(np.isfinite(length)) or np.any(length <= 0):
+        raise ValueError("solution.length must be finite and > 0")
+    n = f.shape[0]
+    omega = np.sqrt(case.system.stiffness(length, n))
+    slowness = np.abs(case.schedule.rate(solution.t) / length) / omega
+    modal = np.hypot(f, fdot / omega)
+    unit = np.eye(n)
+    shape = np.array([case.system.displacement(np.outer(unit[i], np.ones_like(length)), length,
+                                               case.system.observed_xi) for i in range(n)])
+    return ModalAmplitude(t=np.asarray(solution.t, dtype=float), length=length, omega=omega,
+                          slowness=slowness, modal=modal, deflection=modal * np.abs(shape))
+
+
+def _positive_vector(name, values):
+    try:
+        array = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a 1-D array of finite numbers > 0") from None
+    if array.ndim != 1 or not np.all(np.isfinite(array)) or np.any(array <= 0):
+        raise ValueError(f"{name} must be a 1-D array of finite numbers > 0")
+    return array
+
+
+def fit_exponent(length, amplitude):
+    """The least-squares slope of ln(amplitude) against ln(length): the p of amplitude ∝ L^p that
+    the paper predicts as 1/2 for a beam's deflection (Eqs. 16b, 22b, 32) and -1/4 for a
+    tether's (Eqs. 42, 43). Both arrays 1-D, equal length ≥ 3, finite and > 0."""
+    length = _positive_vector("length", length)
+    amplitude = _positive_vector("amplitude", amplitude)
+    if amplitude.shape != length.shape:
+        raise ValueError(f"amplitude must have the shape of length {length.shape}, "
+                         f"got {amplitude.shape}")
+    if length.size < 3:
+        raise ValueError(f"length must have at least 3 points, got {length.size}")
+    x, y = np.log(length), np.log(amplitude)
+    if np.ptp(x) == 0:
+        raise ValueError("length must take more than one value")
+    fit = linregress(x, y)
+    deviation = np.abs(y - (fit.intercept + fit.slope * x)).max()
+    return ExponentFit(exponent=float(fit.slope), stderr=float(fit.stderr),
+                       intercept=float(fit.intercept), max_deviation=float(deviation))
+
+
+def peak_envelope(t, deflection):
+    """(t_k, |u(t_k)|) at the local maxima of |deflection| (``scipy.signal.find_peaks``): the
+    envelope of a deflection without any model of its modes. The samples must resolve the
+    oscillation (several points per period of the fastest mode that matters)."""
+    try:
+        t = np.asarray(t, dtype=float)
+        u = np.asarray(deflection, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError("t and deflection must be 1-D arrays of finite numbers") from None
+    if t.ndim != 1 or t.size < 3 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+        raise ValueError("t must be a strictly increasing 1-D array of at least 3 finite times")
+    if u.shape != t.shape or not np.all(np.isfinite(u)):
+        raise ValueError(f"deflection must be finite, of the shape of t {t.shape}")
+    peaks, _ = find_peaks(np.abs(u))
+    return t[peaks], np.abs(u[peaks])
