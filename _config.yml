@@ -35,6 +35,10 @@ sphinx:
   local_extensions:
     unique_scripts: book/_ext
   config:
+    html_context:
+      # pydata-sphinx-theme reads the colour mode from local storage, falling back to this
+      # template variable; left empty, a fresh browser profile logs "Got invalid theme mode: .".
+      default_mode: auto
     bibtex_reference_style: author_year
     numfig: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
