@@ -97,7 +97,7 @@ _BESSEL_FORMS = {(Beam, Uniform): _uniform_beam, (Beam, Exponential): _exponenti
                  (Tether, Exponential): _exponential_tether}
 
 
-def _zeros_if_static(case):
+def _require_moving_length(case):
     s = case.schedule
     rate = {Uniform: "V", Exponential: "rate_constant", SquareLinear: "c"}[type(s)]
     if getattr(s, rate) == 0:
@@ -193,7 +193,7 @@ def _bessel_form(case):
         known = ", ".join(f"{s.__name__} {a.__name__}" for a, s in _BESSEL_FORMS)
         raise ValueError(f"the paper gives no Bessel form for a {kind[1].__name__} "
                          f"{kind[0].__name__}; Bessel forms exist for: {known}")
-    _zeros_if_static(case)
+    _require_moving_length(case)
     return _BESSEL_FORMS[kind](case, case.n)
 
 
@@ -216,7 +216,7 @@ def uncoupled(case, t, form="bessel"):
         raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}; got {form!r}")
     t = case.times(t)
     if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
-        _zeros_if_static(case)
+        _require_moving_length(case)
         f, fdot = _square(case, t)
     else:
         f, fdot = (_bessel if form == "bessel" else _asymptotic)(case, t, _bessel_form(case))
