@@ -19,7 +19,11 @@ def tether_comparison():
 
 def test_paper_figure_names_the_paper_figure_and_labels_units(tether_comparison):
     fig = paper_figure(tether_comparison)
-    assert "Fig. 5" in fig._suptitle.get_text()
+    title = fig._suptitle.get_text()
+    assert "Fig. 5" in title
+    for value in ("m_s = 550 kg", "ρ = 0.0083 kg/m", "Ω = 0.00116 rad/s", "20000 m",
+                  "-0.00035", "for 5000 s", "n = 3", "f(0) = (50, 10, 2)"):
+        assert value in title, f"the title should state {value}: {title}"
     for ax in fig.axes:
         assert ax.get_xlabel() == "time t (s)"
         assert ax.get_ylabel().endswith("(m)")

@@ -26,6 +26,28 @@ _EQUATIONS = {"uniform": ("7", "16"), "exponential": ("7", "22"), "square": ("7"
               "tether": ("35", "42")}
 
 
+def _length_law(schedule):
+    kind = type(schedule).__name__
+    if kind == "Uniform":
+        return f"L = {schedule.L0:g} m + ({schedule.V:g} m/s) t"
+    if kind == "Exponential":
+        return f"L = {schedule.L0:g} m exp({schedule.rate_constant:g} t / s)"
+    return f"L² = {schedule.L0**2:g} m² + ({schedule.c:g} m²/s) t"
+
+
+def _system(system):
+    if type(system).__name__ == "Beam":
+        return f"EI = {system.EI:g} N m², m = {system.m:g} kg/m"
+    return f"m_s = {system.ms:g} kg, ρ = {system.rho:g} kg/m, Ω = {system.Omega:g} rad/s"
+
+
+def parameters(case):
+    """A one-line statement of the parameters of ``case``, for captions."""
+    return (f"{_system(case.system)}; {_length_law(case.schedule)} for {case.t_end:g} s; "
+            f"n = {case.n}, f(0) = ({', '.join(f'{x:g}' for x in case.f0)}) "
+            f"{'m^(3/2)' if type(case.system).__name__ == 'Beam' else 'm'}")
+
+
 def _label(kind, comparison):
     eq, asym = _EQUATIONS.get(comparison.case.name, ("7", "—"))
     if kind == "bessel" and comparison.case.name == "square":
@@ -75,5 +97,6 @@ def paper_figure(comparison):
     error_axes(errors, comparison)
     errors.set_title("(c) differences between the solutions", fontsize="medium")
     name = comparison.case.name
-    fig.suptitle(f"Fig. {PAPER_FIGURE[name]} regenerated: {name} case", fontsize="medium")
+    fig.suptitle(f"Fig. {PAPER_FIGURE[name]} of the paper regenerated: {name} case\n"
+                 f"{parameters(comparison.case)}", fontsize="medium")
     return fig
