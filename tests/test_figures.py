@@ -7,7 +7,7 @@ matplotlib.use("Agg")
 
 import appendage as ap
 from appendage.__main__ import main
-from appendage.comparison import compare
+from appendage.comparison import compare, first_time_above
 from appendage.figures import PAPER_FIGURE, paper_figure
 
 
@@ -67,3 +67,9 @@ def test_command_line_rejects_a_path_that_is_a_file(tmp_path, capsys):
         main(["figures", "--out", str(target / "figs")])
     assert exit_.value.code == 2
     assert "cannot create the output directory" in capsys.readouterr().err
+
+
+def test_first_time_above_finds_the_first_crossing_or_none():
+    t = [0.0, 1.0, 2.0, 3.0]
+    assert first_time_above(t, [0.0, 0.5, 2.0, 0.1], 1.0) == 2.0
+    assert first_time_above(t, [0.0, 0.5, 1.0, 0.1], 1.0) is None, "equal is not above"

@@ -48,6 +48,12 @@ class Comparison:
         return float(np.abs(self.numerical.deflection).max())
 
 
+def first_time_above(t, values, level):
+    """The first time of the grid ``t`` at which ``values`` exceed ``level`` (None if never)."""
+    above = np.flatnonzero(np.asarray(values) > level)
+    return float(t[above[0]]) if above.size else None
+
+
 WINDOWS = {"uniform": (0.0, 1.0), "exponential": (0.0, 1.0), "square": (0.0, 1.0),
            "tether": (4000.0, 5000.0)}
 """The time window (s) each figure zooms into: a few periods of the fastest mode of the beams at
