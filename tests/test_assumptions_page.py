@@ -21,9 +21,11 @@ TETHER = ap.Tether(550.0, 8.3e-3, 1.16e-3)    # Tables 1 and 2
 
 
 def test_phase_of_a_harmonic_oscillation():
-    """Reference: at constant length (V = 0) f = cos(ωt + 0.3), ḟ = -ω sin(ωt + 0.3) exactly, over
-    80 periods sampled at 1 rad of phase: θ = ωt + 0.3 to round-off (unwrapped, no 2π slips)."""
-    case = ap.Case(BEAM, ap.Uniform(5.0, 0.0), [1.0], [0.0], 100.0)
+    """Reference: at a constant length f = cos(ωt + 0.3), ḟ = -ω sin(ωt + 0.3) exactly, over
+    80 periods sampled at 1 rad of phase: θ = ωt + 0.3 to round-off (unwrapped, no 2π slips).
+    (A schedule's rate must be nonzero: V = 1e-15 m/s moves L by 1e-13 m over the run, a change of
+    ω far below round-off of the phase.)"""
+    case = ap.Case(BEAM, ap.Uniform(5.0, 1e-15), [1.0], [0.0], 100.0)
     omega = float(np.sqrt(BEAM.stiffness(5.0, 1)[0]))
     t = np.linspace(0.0, 80 * 2 * np.pi / omega, 503)
     f, fdot = np.cos(omega * t + 0.3), -omega * np.sin(omega * t + 0.3)

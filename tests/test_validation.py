@@ -76,9 +76,10 @@ def test_parameters_must_be_positive(make, name, value):
     (lambda v: ap.Exponential(2, v), "rate_constant"),
     (lambda v: ap.SquareLinear(2, v), "c"),
 ])
-@pytest.mark.parametrize("value", [math.nan, -math.inf, None])
-def test_rates_must_be_finite(make, name, value):
-    """Reference: V, b (or -c) and c are finite reals of either sign."""
+@pytest.mark.parametrize("value", [math.nan, -math.inf, None, 0, 0.0, -0.0])
+def test_rates_must_be_finite_and_nonzero(make, name, value):
+    """Reference: V, b (or -c) and c are finite reals of either sign, not 0 (a fixed length is not
+    a deployment, and the closed forms divide by the rate)."""
     with pytest.raises(ValueError, match=f"^{name} must be a finite real number"):
         make(value)
 
@@ -108,6 +109,8 @@ def test_case_length_stays_positive_just_before_zero():
     ([0.2], [math.nan], "fdot0 must be a non-empty"),
     ([[0.2]], [[0.0]], "f0 must be a non-empty"),
     ([0.1] * 21, [0.0] * 21, r"len\(f0\) must be an integer in \[1, 20\]"),
+    ([1e300], [0.0], r"f0 must lie in \[-1e\+20, 1e\+20\]"),
+    ([0.2], [-1e21], r"fdot0 must lie in \[-1e\+20, 1e\+20\]"),
 ])
 def test_case_initial_conditions(f0, fdot0, name):
     """Reference: f0, fdot0 are equal-length, non-empty 1-D finite vectors of at most 20 modes."""
@@ -164,15 +167,6 @@ def test_uncoupled_without_closed_form(schedule):
         ap.uncoupled(case, [0.0, 1.0])
 
 
-@pytest.mark.parametrize("schedule", [ap.Uniform(2, 0), ap.Exponential(2, 0),
-                                      ap.SquareLinear(2, 0)])
-def test_uncoupled_static_length(schedule):
-    """Reference: the closed forms' arguments divide by the rate, so a fixed length has none."""
-    case = ap.Case(BEAM, schedule, [0.2], [0.0], 10)
-    with pytest.raises(ValueError, match="need a moving length"):
-        ap.uncoupled(case, [0.0, 1.0])
-
-
 @pytest.mark.parametrize(("kwargs", "message"), [
     ({"n": 0}, r"^n must be an integer in \[1, 20\]"),
     ({"n": 21}, r"^n must be an integer in \[1, 20\]"),
@@ -182,10 +176,17 @@ def test_uncoupled_static_length(schedule):
     ({"method": "Euler"}, "^method must be one of RK45, RK23, DOP853, Radau, BDF, LSODA"),
     ({"rtol": 0.0}, "^rtol must be a finite number > 0"),
     ({"rtol": -1e-8}, "^rtol must be a finite number > 0"),
+    ({"rtol": 1e-15}, r"^rtol must lie in \[2.22e-14, 0.01\] for method='DOP853', got 1e-15"),
+    ({"rtol": 1e-15, "method": "RK45"}, r"^rtol must lie in \[2.22e-14, 0.01\] for "
+                                          "method='RK45'"),
+    ({"rtol": 0.5}, r"^rtol must lie in \[2.22e-14, 0.01\]"),
+    ({"rtol": 1e-14, "method": "magnus"}, r"^rtol must lie in \[1e-13, 0.01\] for "
+                                           "method='magnus'"),
     ({"atol": 0.0}, "^atol must be a finite number > 0"),
 ])
 def test_integrate_arguments(kwargs, message):
-    """Reference: 1 <= case.n <= n <= 20, a solve_ivp method, rtol and atol > 0."""
+    """Reference: 1 <= case.n <= n <= 20, a solve_ivp method, rtol and atol > 0, rtol at least
+    the 100 ε below which solve_ivp would raise it with a warning (and at most 1e-2)."""
     case = ap.Case(BEAM, ap.Uniform(2, 0.25), [0.2, 0.03, 0.007], [0.025, 0.0, 0.0], 592)
     with pytest.raises(ValueError, match=message):
         ap.integrate(case, [0.0, 1.0], **kwargs)

@@ -1,5 +1,42 @@
 """appendage: vibrations of deploying spacecraft appendages, after "Approximate Solutions for
-Vibrations of Deploying Appendages". See the book for the derivations."""
+Vibrations of Deploying Appendages". See the book for the derivations; its API reference page
+(book/api.md) documents every name below.
+
+Units are SI (m, s, kg, N, rad/s). Modal coordinates: f_i in m^(3/2) and ḟ_i in m^(3/2)/s for a
+beam (u = L^(-1/2) Σ f_i φ̂_i, Eq. 5a); f_i in m and ḟ_i in m/s for a tether (Eq. 34a).
+
+Shapes and matrices
+    cantilever_roots       λ_1 ... λ_n of 1 + cosh λ cos λ = 0 (Eq. 6c)
+    cantilever_shape       the beam's shape functions φ̂_i(ξ) and derivatives (Eq. 6a)
+    string_shape           the tether's shape functions √2 sin(iπξ) and derivatives (Eq. 34b)
+    beam_matrices          (A, B) of Eqs. 8a, 8b
+    tether_matrices        (A, B) of Eqs. 36a, 36b
+
+Schedules and systems
+    Uniform                L = L0 + V t (Eq. 9)
+    Exponential            L = L0 exp(rate_constant t) (Eqs. 17, 37)
+    SquareLinear           L² = L0² + c t (Eq. 23)
+    Beam                   a cantilevered beam, EI (N m²), m (kg/m) (Eqs. 5-8)
+    Tether                 a tether, ms (kg), rho (kg/m), Omega (rad/s) (Eqs. 33-36)
+
+Cases and initial conditions
+    Case                   system, schedule, modal initial conditions f0, fdot0, t_end (s)
+    paper_case             the paper's case by name (Tables 1, 2)
+    CASE_NAMES             "uniform", "exponential", "square", "tether"
+
+Solving
+    integrate              the coupled Eq. 7 / Eq. 35, numerically (solve_ivp or "magnus")
+    square_exact           Eq. 29, the exact coupled solution of the square-linear case
+    Solution               t (s), f, fdot, length (m), deflection (m) of a solved case
+
+Closed forms and their validity
+    uncoupled              the paper's uncoupled Bessel (Eqs. 15, 21, 41) or asymptotic forms
+    bessel_arguments       orders ν_i and arguments z_i(t) of those Bessel functions
+
+Submodules: envelopes (amplitude envelopes and fitted exponents), comparison and figures
+(Figs. 2-5); ``python -m appendage --help`` lists the command line. __version__ is the
+package's version.
+"""
 
 from importlib.metadata import PackageNotFoundError
 from importlib.metadata import version as _version

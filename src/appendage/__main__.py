@@ -1,10 +1,26 @@
-"""Command line: ``python -m appendage figures --out DIR`` writes Figs. 2-5 as PNG, SVG and PDF;
-``python -m appendage --version`` prints the package's version."""
+"""Command line.
+
+``python -m appendage simulate CASE.toml [--out DIR]`` solves a user's own beam or tether (the
+file's keys: ``appendage.casefile``) and writes the deflection history as CSV, a figure (PNG, SVG,
+PDF) and a text summary; ``--paper NAME`` does the same for one of the paper's cases.
+``python -m appendage figures --out DIR`` writes Figs. 2-5 as PNG, SVG and PDF;
+``python -m appendage --version`` prints the package's version. Progress bars appear on a
+terminal only; errors are one line on stderr with exit code 2.
+"""
 
 import argparse
 import os
 import sys
 from pathlib import Path
+
+PROG = "python -m appendage"
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its errors as one line on stderr (exit code 2), not usage and error."""
+
+    def error(self, message):
+        self.exit(2, f"{PROG}: error: {message} (see {PROG} --help)\n")
 
 
 def _writable_directory(path):
@@ -13,37 +29,80 @@ def _writable_directory(path):
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise argparse.ArgumentTypeError(
-            f"cannot create the output directory {out}: {error}") from None
+            f"cannot create the output directory {out}: {error.strerror}") from None
     if not out.is_dir() or not os.access(out, os.W_OK):
         raise argparse.ArgumentTypeError(f"the output directory {out} is not writable")
     return out
 
 
-def main(argv=None):
+def _parser():
     from . import __version__
+    from .paper import CASE_NAMES
 
-    parser = argparse.ArgumentParser(prog="python -m appendage")
+    parser = _Parser(prog=PROG, description="Vibrations of deploying appendages: the paper's "
+                     "figures, or a simulation of your own beam or tether.")
     parser.add_argument("--version", action="version", version=f"appendage {__version__}")
-    commands = parser.add_subparsers(dest="command", required=True)
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     figures = commands.add_parser("figures", help="write fig2..fig5 (PNG, SVG, PDF) to a directory")
     figures.add_argument("--out", required=True, type=_writable_directory,
                          help="the directory to write to (created if missing)")
-    args = parser.parse_args(argv)
+    simulate = commands.add_parser(
+        "simulate", help="solve a case: CSV, figure (PNG, SVG, PDF) and summary",
+        description="Solve a beam or tether case numerically and by the paper's closed forms. "
+                    "Writes STEM.csv (t, L, deflections), STEM.png/.svg/.pdf and "
+                    "STEM-summary.txt, and prints the summary. The case file's keys are "
+                    "documented in appendage.casefile (python -c 'import appendage.casefile; "
+                    "help(appendage.casefile)').")
+    source = simulate.add_mutually_exclusive_group(required=True)
+    source.add_argument("case", nargs="?", type=Path, help="the case file (TOML)")
+    source.add_argument("--paper", choices=CASE_NAMES, help="one of the paper's cases instead")
+    simulate.add_argument("--out", type=_writable_directory, default=Path("."),
+                          help="the directory to write to (created if missing; default .)")
+    return parser
 
-    import matplotlib
 
-    matplotlib.use("Agg")
+def _figures(args):
     import matplotlib.pyplot as plt
 
     from .comparison import compare
     from .figures import PAPER_FIGURE, paper_figure, save_figure
     from .paper import paper_case
+    from .progress import items_bar
 
-    for name, number in PAPER_FIGURE.items():
-        fig = paper_figure(compare(paper_case(name)))
+    for name, number in items_bar(True, list(PAPER_FIGURE.items()), "figures"):
+        fig = paper_figure(compare(paper_case(name), progress=True))
         for path in save_figure(fig, args.out / f"fig{number}"):
             print(path)
         plt.close(fig)
+
+
+def _simulate(args):
+    from .casefile import Settings, read_case
+    from .paper import paper_case
+    from .report import simulate, summary, write
+
+    if args.paper:
+        case, settings, stem = paper_case(args.paper), Settings(), f"paper-{args.paper}"
+    else:
+        (case, settings), stem = read_case(args.case), args.case.stem
+    report = simulate(case, settings.method, settings.rtol, settings.points, progress=True)
+    paths = write(report, args.out, stem)
+    sys.stdout.write(summary(report))
+    print("wrote " + ", ".join(str(p) for p in paths))
+
+
+def main(argv=None):
+    """Run the command line with ``argv`` (default sys.argv[1:]); returns the exit code."""
+    args = _parser().parse_args(argv)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    try:
+        {"figures": _figures, "simulate": _simulate}[args.command](args)
+    except (ValueError, OSError, RuntimeError) as error:
+        message = " ".join(str(error).split())
+        print(f"{PROG}: error: {message}", file=sys.stderr)
+        return 2
     return 0
 
 

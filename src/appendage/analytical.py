@@ -35,10 +35,19 @@ E = ``beam_axial_matrix`` or the E of ``tether_tension_matrices``, E_ii = i²π�
 
 from dataclasses import dataclass
 
+import warnings
+
 import mpmath
 import numpy as np
 from scipy.special import jv, jvp, yv, yvp
 
+from .asymptotics import (
+    ASYMPTOTIC_TOLERANCE,
+    AsymptoticValidityWarning,
+    dlmf_bound,
+    large_argument_error,
+    threshold_argument,
+)
 from .cases import Solution
 from .schedules import Exponential, SquareLinear, Uniform
 from .systems import Beam, Tether
@@ -127,13 +136,6 @@ def _order(square, what):
 
 _BESSEL_FORMS = {(Beam, Uniform): _uniform_beam, (Beam, Exponential): _exponential_beam,
                  (Tether, Exponential): _exponential_tether}
-
-
-def _require_moving_length(case):
-    s = case.schedule
-    rate = {Uniform: "V", Exponential: "rate_constant", SquareLinear: "c"}[type(s)]
-    if getattr(s, rate) == 0:
-        raise ValueError(f"the closed forms need a moving length: {rate} must be nonzero")
 
 
 def _bessel_values(form, i, z, library):
@@ -235,14 +237,13 @@ def _bessel_form(case):
         known = ", ".join(f"{s.__name__} {a.__name__}" for a, s in _BESSEL_FORMS)
         raise ValueError(f"the paper gives no Bessel form for a {kind[1].__name__} "
                          f"{kind[0].__name__}; Bessel forms exist for: {known}")
-    _require_moving_length(case)
     return _BESSEL_FORMS[kind](case, case.n)
 
 
 def bessel_arguments(case, t):
     """(ν, z): the orders ν_i (n,) and arguments z_i(t) (n, len(t)) of the Bessel functions in the
     uncoupled closed form of ``case`` (β_i/L in Eq. 15, β_ie τ_e in Eq. 21, λ_i τ in Eq. 41).
-    The asymptotic forms are accurate where z_i ≫ max(1, ν_i²)."""
+    The asymptotic forms are accurate where z_i ≫ max(1, ν_i²). Both are dimensionless arrays."""
     form = _bessel_form(case)
     return form.nu.copy(), np.outer(form.kappa, form.w(case.times(t)))
 
@@ -271,10 +272,16 @@ def uncoupled(case, t, form="bessel", library="mpmath"):
 
     ``form="bessel"``: the exact solution of the uncoupled ODE (Eqs. 15, 21, 41 with J_ν, Y_ν by
     mpmath; Eq. 31 for the square-linear case). ``form="asymptotic"``: the large-argument forms
-    (Eqs. 16, 22, 42; Eq. 31 again for the square-linear case). With a system's switches on, the
-    orders the module docstring derives; ``Tether(tether_weight=True)`` has no closed form
-    (ValueError). ``library``: how the Bessel functions are evaluated, "mpmath" (exact, about
-    1 ms a point) or "scipy" (scipy.special, for dense grids).
+    (Eqs. 16, 22, 42; Eq. 31 again for the square-linear case), with one
+    ``AsymptoticValidityWarning`` naming each mode whose Bessel argument z falls during the run
+    below ``asymptotics.threshold_argument``, where the form errs by more than 10 %, saying when
+    and by how much. With a system's switches on, the orders the module docstring derives;
+    ``Tether(tether_weight=True)`` has no closed form (ValueError). ``library``: how the Bessel
+    functions are evaluated, "mpmath" (exact, about 1 ms a point) or "scipy" (scipy.special, for
+    dense grids).
+
+    Returns a ``Solution`` (modal coordinates in m^(3/2) for a beam, m for a tether; deflection in
+    m; ``evaluations`` None).
     """
     if form not in FORMS:
         raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}; got {form!r}")
@@ -283,10 +290,47 @@ def uncoupled(case, t, form="bessel", library="mpmath"):
                          f"got {library!r}")
     t = case.times(t)
     if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
-        _require_moving_length(case)
         f, fdot = _square(case, t)
     else:
         bessel_form = _bessel_form(case)
-        f, fdot = (_bessel(case, t, bessel_form, library) if form == "bessel"
-                   else _asymptotic(case, t, bessel_form))
+        if form == "bessel":
+            f, fdot = _bessel(case, t, bessel_form, library)
+        else:
+            f, fdot = _asymptotic(case, t, bessel_form)
+            _warn_if_invalid(case, t, bessel_form, f)
     return Solution.of(case, t, f, fdot)
+
+
+def _warn_if_invalid(case, t, form, asymptotic):
+    """Warn (``AsymptoticValidityWarning``) for each started mode whose Bessel argument falls below
+    ``threshold_argument`` in the run: where, by how much (ε of asymptotics.py, exact, and its
+    DLMF 10.17.14 bound) and what that did to this run (asymptotic - exact Bessel solution, by
+    scipy.special, relative to the mode's peak)."""
+    z = np.outer(form.kappa, form.w(t))
+    worst = z.argmin(axis=1)
+    z_min = z[np.arange(case.n), worst]
+    started = (case.f0 != 0) | (case.fdot0 != 0)   # a mode at rest stays at rest: no error
+    invalid = np.flatnonzero((large_argument_error(form.nu, z_min) > ASYMPTOTIC_TOLERANCE)
+                             & started)
+    if invalid.size == 0:
+        return
+    exact, _ = _bessel(case, t, form, "scipy")
+    length = case.schedule.length(t)
+    lines = []
+    for i in invalid:
+        nu, k = form.nu[i], worst[i]
+        z_star = threshold_argument(nu)
+        below = np.flatnonzero(z[i] < z_star)
+        first, last = below[0], below[-1]
+        run = np.abs(asymptotic[i] - exact[i]).max() / max(np.abs(exact[i]).max(), 1e-300)
+        lines.append(
+            f"mode {i + 1} (order nu = {nu:.4g}): z < z* = {z_star:.3g} for t in "
+            f"[{t[first]:.4g}, {t[last]:.4g}] s (L from {length[first]:.4g} to "
+            f"{length[last]:.4g} m); at its smallest, z = {z_min[i]:.3g} (t = {t[k]:.4g} s), the "
+            f"large-argument form is off by {100 * large_argument_error(nu, z_min[i]):.3g} % of "
+            f"the envelope (DLMF 10.17.14 bound {100 * dlmf_bound(nu, z_min[i]):.3g} %); over "
+            f"this run the asymptotic solution differs from the exact Bessel one by up to "
+            f"{100 * run:.3g} % of this mode's peak")
+    warnings.warn(f"the large-argument (asymptotic) form errs by more than "
+                  f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: " + "; ".join(lines)
+                  + ". Use form='bessel'.", AsymptoticValidityWarning, stacklevel=3)

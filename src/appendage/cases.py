@@ -12,11 +12,19 @@ from .systems import Beam, Tether
 MAX_INTEGRATED_MODES = 20
 """Largest number of modes the solvers accept."""
 
+MAX_MODAL_VALUE = 1e20
+"""Largest magnitude of f0 and fdot0 accepted: far beyond any deflection the linear theory
+describes, and small enough that the solvers' arithmetic stays finite."""
+
 
 @dataclass(frozen=True, eq=False)
 class Case:
     """A deployment to solve: ``system`` moved by ``schedule`` over [0, ``t_end``] s from the modal
-    initial conditions f_i(0) = ``f0``[i-1], ḟ_i(0) = ``fdot0``[i-1]."""
+    initial conditions f_i(0) = ``f0[i-1]``, ḟ_i(0) = ``fdot0[i-1]``.
+
+    Modal units: u = L^(-1/2) Σ f_i φ̂_i(y/L) for a beam (Eq. 5a), so f_i is in m^(3/2) and ḟ_i
+    in m^(3/2)/s; u = Σ f_i √2 sin(iπ y/L) for a tether (Eq. 34a), so f_i is in m and ḟ_i in m/s.
+    ``modes_from_deflection`` and ``modes_from_shape`` give them from a deflection in metres."""
 
     system: Beam | Tether
     schedule: Schedule
@@ -31,8 +39,8 @@ class Case:
         if not isinstance(self.schedule, Schedule):
             raise ValueError(f"schedule must be a Uniform, Exponential or SquareLinear schedule, "
                              f"got {self.schedule!r}")
-        f0 = validation.finite_vector("f0", self.f0)
-        fdot0 = validation.finite_vector("fdot0", self.fdot0)
+        f0 = validation.finite_vector("f0", self.f0, MAX_MODAL_VALUE)
+        fdot0 = validation.finite_vector("fdot0", self.fdot0, MAX_MODAL_VALUE)
         validation.count("len(f0)", len(f0), MAX_INTEGRATED_MODES)
         if len(fdot0) != len(f0):
             raise ValueError(f"fdot0 must have the length of f0 ({len(f0)}), got {len(fdot0)}")
@@ -48,7 +56,8 @@ class Case:
         return len(self.f0)
 
     def initial_state(self, n=None):
-        """(f(0), ḟ(0)) for ``n`` modes, padded with zeros beyond the case's own n."""
+        """(f(0), ḟ(0)) for ``n`` modes, padded with zeros beyond the case's own n: arrays of
+        shape (n,), m^(3/2) and m^(3/2)/s for a beam, m and m/s for a tether."""
         n = self.n if n is None else validation.count("n", n, MAX_INTEGRATED_MODES)
         if n < self.n:
             raise ValueError(f"n must be at least the case's {self.n} modes with initial "
@@ -57,14 +66,16 @@ class Case:
         return np.concatenate([self.f0, pad]), np.concatenate([self.fdot0, pad])
 
     def times(self, t):
-        """``t`` checked: strictly increasing, inside [0, t_end]."""
+        """``t`` checked: strictly increasing, inside [0, t_end]. Returns it as a 1-D float array
+        (s)."""
         return validation.times(t, self.t_end)
 
 
 @dataclass(frozen=True, eq=False)
 class Solution:
-    """Modal coordinates ``f``, ``fdot`` (shape (n, len(t))) at times ``t``, with the length L(t)
-    and the ``deflection``: tip u(L, t) of a beam, midpoint u(L/2, t) of a tether, in metres.
+    """Modal coordinates ``f``, ``fdot`` (shape (n, len(t)); m^(3/2) and m^(3/2)/s for a beam, m
+    and m/s for a tether) at times ``t`` (s), with the length L(t) (m) and the ``deflection``:
+    tip u(L, t) of a beam, midpoint u(L/2, t) of a tether, in metres.
     ``evaluations``: for a numerical solution, how many times the integrator evaluated the
     coefficients of Eq. 7 / Eq. 35 (None for a closed form)."""
 
@@ -77,7 +88,8 @@ class Solution:
 
     @classmethod
     def of(cls, case, t, f, fdot, evaluations=None):
-        """The solution of ``case`` with modal coordinates ``f``, ``fdot`` at times ``t``."""
+        """The solution of ``case`` with modal coordinates ``f``, ``fdot`` at times ``t``: a
+        ``Solution`` with the length and deflection (m) computed from them."""
         validation.all_finite("f", f)
         validation.all_finite("fdot", fdot)
         length = case.schedule.length(t)

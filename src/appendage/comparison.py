@@ -28,15 +28,15 @@ class Comparison:
     exact: Solution | None
 
     def on(self, solution, t):
-        """The deflection of ``solution`` at times ``t``, which must be on its grid."""
+        """The deflection (m) of ``solution`` at times ``t``, which must be on its grid."""
         index = np.searchsorted(solution.t, t)
         if not np.array_equal(solution.t[index], t):
             raise ValueError("t must be times of the solution's own grid")
         return solution.deflection[index]
 
     def errors(self):
-        """|Δ deflection| on ``t_sampled`` (m): asymptotic - Bessel, Bessel - numerical and
-        asymptotic - numerical."""
+        """abs(Δ deflection) on ``t_sampled`` (m): a dict of arrays keyed "asymptotic - Bessel",
+        "Bessel - numerical" and "asymptotic - numerical"."""
         t = self.t_sampled
         num, bes, asy = (self.on(s, t) for s in (self.numerical, self.bessel, self.asymptotic))
         return {"asymptotic - Bessel": np.abs(asy - bes), "Bessel - numerical": np.abs(bes - num),
@@ -44,7 +44,8 @@ class Comparison:
 
     @property
     def peak(self):
-        """The largest |deflection| of the numerical solution (m), the scale of relative errors."""
+        """The largest abs(deflection) of the numerical solution (m), the scale of relative
+        errors."""
         return float(np.abs(self.numerical.deflection).max())
 
 
@@ -71,7 +72,7 @@ the start; for the tether, the end of the retrieval, where the solutions part mo
 
 
 def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, method="magnus",
-            rtol=1e-10, library="scipy"):
+            rtol=1e-10, library="scipy", progress=False):
     """Solve ``case`` every way the paper does, on the grids Figs. 2-5 are drawn on.
 
     The numerical solution is ``integrate(case, t, method=method, rtol=rtol)``: by default the
@@ -81,6 +82,8 @@ def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, meth
     checks it against mpmath).
 
     ``window`` defaults to ``WINDOWS[case.name]``, or the first 1 % of the case for other cases.
+    ``progress``: a progress bar for the integration (on a terminal only). Returns a
+    ``Comparison``; deflections in m, times in s.
     """
     t_sampled = np.linspace(0.0, case.t_end, n_sampled)
     start, stop = window or WINDOWS.get(case.name, (0.0, case.t_end / 100))
@@ -88,7 +91,7 @@ def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, meth
     t = np.union1d(np.union1d(np.linspace(0.0, case.t_end, n_dense), t_sampled), window)
     exact = square_exact(case, t) if isinstance(case.schedule, SquareLinear) else None
     return Comparison(case=case, t=t, t_sampled=t_sampled, window=(start, stop),
-                      numerical=integrate(case, t, method=method, rtol=rtol),
+                      numerical=integrate(case, t, method=method, rtol=rtol, progress=progress),
                       asymptotic=uncoupled(case, t, form="asymptotic"),
                       bessel=uncoupled(case, np.union1d(window, t_sampled), form="bessel",
                                        library=library),

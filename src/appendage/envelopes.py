@@ -24,9 +24,9 @@ class ModalAmplitude:
     """Per-mode envelopes of a solution, each of shape (n, len(t)) except ``t`` and ``length``.
 
     ``omega``: instantaneous frequency ω_i = C_ii(L)^(1/2) (rad/s); ``slowness``: the WKB small
-    parameter |L̇/L| / ω_i; ``modal``: a_i = (f_i² + (ḟ_i/ω_i)²)^(1/2), in the units of f_i;
-    ``deflection``: a_i |φ_i(ξ_obs, L)|, the amplitude of mode i's share of ``Solution.deflection``
-    (tip of a beam, midpoint of a tether), m.
+    parameter abs(L̇/L) / ω_i; ``modal``: a_i = (f_i² + (ḟ_i/ω_i)²)^(1/2), in the units of f_i;
+    ``deflection``: a_i abs(φ_i(ξ_obs, L)), the amplitude of mode i's share of
+    ``Solution.deflection`` (tip of a beam, midpoint of a tether), m.
     """
 
     t: np.ndarray
@@ -40,7 +40,7 @@ class ModalAmplitude:
 @dataclass(frozen=True)
 class ExponentFit:
     """A power law amplitude ≈ exp(intercept) L^exponent fitted in log-log: ``exponent`` with its
-    standard error ``stderr``, and ``max_deviation`` = max |ln amplitude - fit| (the largest
+    standard error ``stderr``, and ``max_deviation`` = max abs(ln amplitude - fit) (the largest
     relative departure of the amplitude from the power law, to first order)."""
 
     exponent: float
@@ -54,15 +54,18 @@ def modal_amplitude(case, solution):
 
     a_i(t) = (f_i² + (ḟ_i/ω_i)²)^(1/2) with ω_i(t)² = C_ii(L) (Eq. 8c for a beam, Eq. 36c with
     T = 3 m_s Ω² L for a tether). Why it is smooth: where ω_i changes little over a period
-    (|L̇/L| ≪ ω_i, the large Bessel arguments of Eqs. 15, 21, 41), the WKB solution of the
+    (abs(L̇/L) ≪ ω_i, the large Bessel arguments of Eqs. 15, 21, 41), the WKB solution of the
     mode's equation (Eq. 7 or 35 without coupling) is f_i ≈ Q(t) cos θ(t) with θ̇ = ω_i and Q
     slowly varying, so ḟ_i ≈ -Q ω_i sin θ and a_i ≈ Q: the oscillation cancels and a_i follows
     the envelope (Q ∝ L in Eqs. 16a, 22a, 31; Q ∝ L^(-1/4) in Eq. 42), with a ripple of relative
-    size of order |L̇/L| / ω_i (``slowness``).
+    size of order abs(L̇/L) / ω_i (``slowness``).
 
-    In deflection units the share of mode i at the observed point is a_i |φ_i(ξ, L)|: for a beam
-    a_i L^(-1/2) |φ̂_i(1)| (Eqs. 5a, 6a), for a tether a_i |√2 sin(iπ/2)| (Eqs. 34a, 34b), which
-    vanishes for even i (a node at the midpoint).
+    In deflection units the share of mode i at the observed point is a_i abs(φ_i(ξ, L)): for a
+    beam a_i L^(-1/2) abs(φ̂_i(1)) (Eqs. 5a, 6a), for a tether a_i abs(√2 sin(iπ/2)) (Eqs. 34a,
+    34b), which vanishes for even i (a node at the midpoint).
+
+    Returns a ``ModalAmplitude``: a_i in the units of f_i (m^(3/2) for a beam, m for a tether),
+    the deflection amplitudes in m, ω_i in rad/s.
     """
     if not isinstance(case, Case):
         raise ValueError(f"case must be an appendage Case, got {case!r}")
@@ -99,7 +102,8 @@ def _positive_vector(name, values):
 def fit_exponent(length, amplitude):
     """The least-squares slope of ln(amplitude) against ln(length): the p of amplitude ∝ L^p that
     the paper predicts as 1/2 for a beam's deflection (Eqs. 16b, 22b, 32) and -1/4 for a
-    tether's (Eqs. 42, 43). Both arrays 1-D, equal length ≥ 3, finite and > 0."""
+    tether's (Eqs. 42, 43). Both arrays 1-D, equal length ≥ 3, finite and > 0. Returns an
+    ``ExponentFit`` (the exponent is dimensionless)."""
     length = _positive_vector("length", length)
     amplitude = _positive_vector("amplitude", amplitude)
     if amplitude.shape != length.shape:
@@ -117,9 +121,10 @@ def fit_exponent(length, amplitude):
 
 
 def peak_envelope(t, deflection):
-    """(t_k, |u(t_k)|) at the local maxima of |deflection| (``scipy.signal.find_peaks``): the
-    envelope of a deflection without any model of its modes. The samples must resolve the
-    oscillation (several points per period of the fastest mode that matters)."""
+    """(t_k, abs(u(t_k))) at the local maxima of abs(deflection) (``scipy.signal.find_peaks``):
+    the envelope of a deflection without any model of its modes, as two 1-D arrays in the units
+    of ``t`` and ``deflection`` (s and m). The samples must resolve the oscillation (several
+    points per period of the fastest mode that matters)."""
     try:
         t = np.asarray(t, dtype=float)
         u = np.asarray(deflection, dtype=float)
@@ -182,6 +187,9 @@ def modal_oscillation(case, solution):
     same times then differ in amplitude by the ratio of their a_i and in phase by the difference
     of their θ_i. Unwrapping needs samples that advance each phase by less than π, e.g.
     ``phase_times`` with enough samples.
+
+    Returns a ``ModalOscillation``: amplitudes in the units of f_i (m^(3/2) for a beam, m for a
+    tether), phases in rad, ω_i in rad/s.
     """
     if not isinstance(solution, Solution):
         raise ValueError(f"solution must be an appendage Solution, got {solution!r}")
@@ -202,7 +210,7 @@ def phase_times(case, samples, mode=1, fine=200_001):
     (ω_j/ω_i is constant), dense where the appendage is short and stiff. The phase is integrated
     by the trapezoid rule on a fine grid (``fine`` points evenly spaced in t, and as many
     geometrically spaced towards each end, where ω changes fastest) and inverted by
-    interpolation."""
+    interpolation. Returns the times (s), a 1-D array of ``samples`` entries."""
     if not isinstance(case, Case):
         raise ValueError(f"case must be an appendage Case, got {case!r}")
     samples = validation.count("samples", samples, 10**8)
@@ -224,11 +232,13 @@ def phase_times(case, samples, mode=1, fine=200_001):
 
 def phase_average(phase, values, span=2 * np.pi):
     """The running mean of ``values`` over a window of ``span`` radians of ``phase`` centred on
-    each sample: (1/|window|) ∫ values dθ over θ in [θ_k - span/2, θ_k + span/2] ∩ [θ_0, θ_end],
-    by the trapezoid rule in θ (the samples need not be evenly spaced in θ). Near the ends the
-    window is cut to the samples there are. With span = 2π of a mode's phase (``modal_oscillation``)
-    it removes that mode's ripple at θ and 2θ from an amplitude ratio or a phase difference,
-    keeping the slow part. ``phase`` must increase strictly; both 1-D arrays of one length ≥ 2."""
+    each sample: ∫ values dθ over the window θ in [θ_k - span/2, θ_k + span/2] ∩ [θ_0, θ_end],
+    divided by the window's width, by the trapezoid rule in θ (the samples need not be evenly
+    spaced in θ). Near the ends the window is cut to the samples there are. With span = 2π of a
+    mode's phase (``modal_oscillation``) it removes that mode's ripple at θ and 2θ from an
+    amplitude ratio or a phase difference, keeping the slow part. ``phase`` must increase
+    strictly; both 1-D arrays of one length ≥ 2. Returns the means, of the shape and in the units
+    of ``values``."""
     try:
         theta = np.asarray(phase, dtype=float)
         y = np.asarray(values, dtype=float)

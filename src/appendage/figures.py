@@ -49,8 +49,9 @@ _SOLUTION_STYLE = {
     "bessel": dict(color=COLORS["green"], linestyle="none", marker="o", markersize=3.2,
                    markerfacecolor="none", markeredgewidth=0.9),
 }
-_EQUATIONS = {"uniform": ("7", "16b"), "exponential": ("7", "22b"), "square": ("7", "32"),
-              "tether": ("35", "43")}
+_EQUATIONS = {("Beam", "Uniform"): ("7", "16b"), ("Beam", "Exponential"): ("7", "22b"),
+              ("Beam", "SquareLinear"): ("7", "32"), ("Tether", "Exponential"): ("35", "43")}
+"""(coupled equation, approximate deflection) by (system, schedule): the paper's four cases."""
 _CASE_NAME = {"uniform": "uniform extension of a beam",
               "exponential": "exponential extension of a beam",
               "square": "square-linear extension of a beam",
@@ -89,7 +90,9 @@ def _book_style(draw):
 
 
 def _equations(comparison):
-    return _EQUATIONS.get(comparison.case.name, ("7" if _is_beam(comparison) else "35", "—"))
+    case = comparison.case
+    kind = (type(case.system).__name__, type(case.schedule).__name__)
+    return _EQUATIONS.get(kind, ("7" if _is_beam(comparison) else "35", "—"))
 
 
 def _is_beam(comparison):
@@ -278,16 +281,8 @@ def _length_axis(ax, comparison):
     return top
 
 
-@_book_style
-def differences_figure(comparison, extra=(), floor=1e-4, levels=(0.01, 0.1)):
-    """The differences between the solutions of ``comparison`` relative to the peak numerical
-    deflection, as their running maximum over [0, t], on a log axis from ``floor`` up.
-
-    A curve is drawn only where it is above ``floor`` (never along the axis floor). A difference
-    that is identically zero is not drawn, and of two identical differences only the first is
-    (the square-linear case, whose closed form has no large-argument approximation); the
-    caption must say so. ``extra`` adds curves of the page's own, each (t, values, label), with
-    values relative to the peak like the differences."""
+def _difference_curves(comparison, extra):
+    """The curves of ``differences_figure``: (t, running max relative to the peak, label, style)."""
     t = comparison.t_sampled
     curves = []
     for key, error in comparison.errors().items():
@@ -300,9 +295,14 @@ def differences_figure(comparison, extra=(), floor=1e-4, levels=(0.01, 0.1)):
         curves.append((t, running, label, style))
     for (t_extra, values, label), style in zip(extra, _EXTRA_STYLES, strict=False):
         curves.append((t_extra, np.asarray(values, float), label, style))
-    fig, ax = _figure(7.0, 3.3 + 0.2 * len(curves))
+    return curves
+
+
+def _draw_differences(ax, comparison, curves, floor, levels):
     highest = floor
     for t_curve, values, label, style in curves:
+        if np.nanmax(values) < floor:
+            label = f"{label}: below {100 * floor:g} % throughout"
         ax.plot(t_curve, np.where(values >= floor, values, np.nan), label=label, **style)
         highest = max(highest, float(np.nanmax(values)))
     for level in levels:
@@ -310,11 +310,72 @@ def differences_figure(comparison, extra=(), floor=1e-4, levels=(0.01, 0.1)):
     ax.set_yscale("log")
     ax.set_ylim(floor, max(3 * highest, 2 * max(levels)))
     ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{100 * v:g} %"))
-    ax.set_xlim(t[0], t[-1])
+    ax.set_xlim(comparison.t_sampled[0], comparison.t_sampled[-1])
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("running max of |Δu|, % of peak |u|")
     _length_axis(ax, comparison)
+
+
+@_book_style
+def differences_figure(comparison, extra=(), floor=1e-4, levels=(0.01, 0.1)):
+    """The differences between the solutions of ``comparison`` relative to the peak numerical
+    deflection, as their running maximum over [0, t], on a log axis from ``floor`` up.
+
+    A curve is drawn only where it is above ``floor`` (never along the axis floor). A difference
+    that is identically zero is not drawn, and of two identical differences only the first is
+    (the square-linear case, whose closed form has no large-argument approximation); the
+    caption must say so. ``extra`` adds curves of the page's own, each (t, values, label), with
+    values relative to the peak like the differences. Returns the matplotlib Figure."""
+    curves = _difference_curves(comparison, extra)
+    fig, ax = _figure(7.0, 3.3 + 0.2 * len(curves))
+    _draw_differences(ax, comparison, curves, floor, levels)
     _legend(fig, 1)
+    return fig
+
+
+@_book_style
+def case_figure(comparison, floor=1e-4, levels=(0.01, 0.1), bins=600, markers=150):
+    """Any case at a glance (the command line's figure): (a) the deflection over the whole run,
+    numerical solid (its envelope where too dense to draw), the asymptotic form dashed and the
+    exact uncoupled (Bessel) form as open markers at (at most ``markers`` of) its times, where the
+    case has one; (b) the differences of ``differences_figure``. Returns the matplotlib Figure."""
+    curves = _difference_curves(comparison, ())
+    fig, (top, bottom) = _figure(7.0, 6.4 + 0.2 * len(curves), nrows=2,
+                                 gridspec_kw={"height_ratios": [1.2, 1.0]})
+    for kind, band in (("numerical", True), ("asymptotic", False)):
+        solution = getattr(comparison, kind)
+        _draw(top, solution.t, solution.deflection, _SOLUTION_STYLE[kind],
+              _label(kind, comparison), bins, band)
+    if not _bessel_is_asymptotic(comparison):
+        s = comparison.bessel
+        keep = np.flatnonzero(np.isin(s.t, comparison.t_sampled))
+        keep = keep[:: max(1, int(np.ceil(len(keep) / markers)))]
+        top.plot(s.t[keep], s.deflection[keep], label=_label("bessel", comparison),
+                 **_SOLUTION_STYLE["bessel"])
+    top.set_xlim(comparison.t[0], comparison.t[-1])
+    top.set_xlabel("time t (s)")
+    top.set_ylabel(_ylabel(comparison))
+    top.set_title("(a) deflection", loc="left")
+    top.legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=2)
+    _draw_differences(bottom, comparison, curves, floor, levels)
+    bottom.set_title("(b) differences", loc="left", pad=28)
+    bottom.legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=1)
+    return fig
+
+
+@_book_style
+def solution_figure(case, solution, bins=600):
+    """The deflection of one ``solution`` of ``case`` over the run (solid; its envelope where too
+    dense to draw), for a case without a closed form. Returns the matplotlib Figure."""
+    fig, ax = _figure(7.0, 3.6)
+    n = solution.f.shape[0]
+    coupled = "7" if type(case.system).__name__ == "Beam" else "35"
+    _draw(ax, solution.t, solution.deflection, _SOLUTION_STYLE["numerical"],
+          f"numerical solution of the coupled Eq. {coupled} (n = {n})", bins, True)
+    ax.set_xlim(solution.t[0], solution.t[-1])
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel(f"{_WHERE[type(case.system).__name__]} (m)")
+    _legend(fig)
     return fig
 
 

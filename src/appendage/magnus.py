@@ -322,17 +322,18 @@ class _Problem:
         return q[:, :n].T / self.root_k[:, None], q[:, n:].T / L ** (self.p / 2.0)
 
 
-def magnus(case, t, n, rtol):
+def magnus(case, t, n, rtol, reached=None):
     """(f, ḟ, steps, evaluations) of ``case`` with ``n`` modes at the output times ``t`` (checked,
     t[-1] > 0): the integrator of this module; evaluations counts calls of the coefficients.
+    ``reached(t)``, if given, is called with the time of each accepted step (a progress bar).
 
     BLAS is held to one thread meanwhile: its matrices are at most 40 × 40, where threads only add
     overhead, and under load they made a run ten times slower (measured)."""
     with threadpool_limits(limits=1, user_api="blas"):
-        return _integrate(case, t, n, rtol)
+        return _integrate(case, t, n, rtol, reached or (lambda _t: None))
 
 
-def _integrate(case, t, n, rtol):
+def _integrate(case, t, n, rtol, reached):
 
     problem = _Problem(case, n)
     f0, fdot0 = case.initial_state(n)
@@ -360,6 +361,7 @@ def _integrate(case, t, n, rtol):
             steps.append(step)
             t_a, q = t_a + dt, step.q_b
             scale = max(scale, np.abs(problem.weights * q).max())
+            reached(t_a)
         dt *= min(2.0, max(0.2, 0.9 * (rtol / max(error, 1e-300)) ** 0.25))
     states = _dense(problem, steps, t, q_initial=problem.to_state(0.0, f0, fdot0))
     f, fdot = problem.from_states(t, states)

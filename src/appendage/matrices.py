@@ -64,7 +64,7 @@ def _tether_tension(n):
 
 
 def beam_matrices(n):
-    """(A, B) of Eqs. 8a and 8b for the first ``n`` cantilever shapes.
+    """(A, B) of Eqs. 8a and 8b for the first ``n`` cantilever shapes: dimensionless n × n arrays.
 
     A_ij = ∫(1-ξ) φ̂_i φ̂_j' dξ - δ_ij/2 is skew-symmetric with A_ii = 0;
     B_ij = A_ij + ∫(1-ξ)² φ̂_i' φ̂_j' dξ - δ_ij/4.
@@ -74,7 +74,8 @@ def beam_matrices(n):
 
 
 def tether_matrices(n):
-    """(A, B) of Eqs. 36a and 36b for the first ``n`` string shapes √2 sin(iπξ).
+    """(A, B) of Eqs. 36a and 36b for the first ``n`` string shapes √2 sin(iπξ): dimensionless
+    n × n arrays.
 
     A_ij = ∫(1-ξ) φ_i φ_j' dξ, so A - I/2 is skew-symmetric and A_ii = 1/2;
     B_ij = 2 A_ij - ∫(1-ξ)² φ_i φ_j'' dξ, with B_ii = 1/2 + i²π²/3.

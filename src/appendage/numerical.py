@@ -7,6 +7,7 @@ from scipy.linalg import eig, solve
 from . import validation
 from .cases import Solution
 from .magnus import magnus
+from .progress import time_bar
 from .schedules import SquareLinear
 from .systems import Beam
 
@@ -19,20 +20,30 @@ METHODS = (*SOLVE_IVP_METHODS, "magnus")
 MAGNUS_RTOL = (1e-13, 1e-2)
 """The rtol range of method="magnus" (below 1e-13 round-off in the eigenbases dominates)."""
 
+SOLVE_IVP_RTOL = (100 * np.finfo(float).eps, 1e-2)
+"""The rtol range of solve_ivp's methods: below 100 ε (2.2e-14) solve_ivp raises rtol to it with
+a warning, so a smaller rtol would not be honoured."""
+
 _IMPLICIT = ("Radau", "BDF", "LSODA")
 
 
-def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None):
+def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=False):
     """Integrate the coupled Eq. 7 (beam) or Eq. 35 (tether).
 
-    ``t`` are the output times (strictly increasing, in [0, case.t_end]); the integration starts at
-    t = 0. ``n`` modes (default the case's own), initial conditions padded with zeros.
+    ``t`` are the output times (strictly increasing, in [0, case.t_end], s); the integration starts
+    at t = 0. ``n`` modes (default the case's own), initial conditions padded with zeros.
 
-    ``method``: one of ``scipy.integrate.solve_ivp``'s (``atol`` defaults to ``rtol`` times the
-    largest initial modal coordinate or velocity), or ``"magnus"``, the frequency-independent
-    modified Magnus integrator of ``appendage.magnus``, whose local error per step stays below
-    ``rtol`` times the largest (√k-weighted) state so far; it takes no ``atol``. The solution's
-    ``evaluations`` counts the evaluations of the coefficients (K, G) (solve_ivp's nfev).
+    ``method``: one of ``scipy.integrate.solve_ivp``'s, with ``rtol`` in ``SOLVE_IVP_RTOL``
+    ([2.2e-14, 1e-2]) and ``atol`` (in the units of f) defaulting to ``rtol`` times the largest
+    initial modal coordinate or velocity; or ``"magnus"``, the frequency-independent modified
+    Magnus integrator of ``appendage.magnus``, with ``rtol`` in ``MAGNUS_RTOL`` ([1e-13, 1e-2]),
+    whose local error per step stays below ``rtol`` times the largest (√k-weighted) state so far;
+    it takes no ``atol``. ``progress``: draw a progress bar on stderr if it is a terminal.
+
+    Returns a ``Solution``: modal coordinates f (m^(3/2) for a beam, m for a tether) and ḟ (per
+    second) at ``t``, the length L (m), the deflection (m) at the tip of a beam or the middle of a
+    tether, and ``evaluations``, the number of evaluations of the coefficients (K, G) (solve_ivp's
+    nfev).
     """
     t = case.times(t)
     f0, fdot0 = case.initial_state(n)
@@ -40,18 +51,27 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None):
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
     rtol = validation.positive("rtol", rtol)
-    if method == "magnus":
-        low, high = MAGNUS_RTOL
-        if not low <= rtol <= high:
-            raise ValueError(f"rtol must lie in [{low:g}, {high:g}] for method='magnus', "
-                             f"got {rtol:g}")
-        if atol is not None:
-            raise ValueError("atol is not used by method='magnus' (its error control is relative "
-                             "to the largest state); leave it None")
-        if t[-1] == 0.0:
-            return Solution.of(case, t, f0[:, None], fdot0[:, None], evaluations=0)
-        f, fdot, _, evaluations = magnus(case, t, n, rtol)
-        return Solution.of(case, t, f, fdot, evaluations=evaluations)
+    low, high = MAGNUS_RTOL if method == "magnus" else SOLVE_IVP_RTOL
+    if not low <= rtol <= high:
+        raise ValueError(f"rtol must lie in [{low:.3g}, {high:g}] for method={method!r}, "
+                         f"got {rtol:g}")
+    if method == "magnus" and atol is not None:
+        raise ValueError("atol is not used by method='magnus' (its error control is relative "
+                         "to the largest state); leave it None")
+    if t[-1] == 0.0:
+        return Solution.of(case, t, f0[:, None], fdot0[:, None], evaluations=0)
+    with time_bar(progress, t[-1], f"integrating ({method}, n = {n})") as reached:
+        if method == "magnus":
+            f, fdot, _, evaluations = magnus(case, t, n, rtol, reached)
+            return Solution.of(case, t, f, fdot, evaluations=evaluations)
+        f, fdot, evaluations = _solve_ivp(case, t, f0, fdot0, method, rtol, atol, reached)
+    return Solution.of(case, t, f, fdot, evaluations=evaluations)
+
+
+def _solve_ivp(case, t, f0, fdot0, method, rtol, atol, reached):
+    """(f, ḟ, nfev) at ``t`` by ``scipy.integrate.solve_ivp``; ``reached(time)`` is told of each
+    evaluation's time."""
+    n = len(f0)
     scale = max(np.abs(f0).max(), np.abs(fdot0).max()) or 1.0
     atol = rtol * scale if atol is None else validation.positive("atol", atol)
     coefficients = case.system.coefficients(n, case.schedule)
@@ -61,20 +81,16 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None):
         return np.block([[np.zeros((n, n)), np.eye(n)], [K, G]])
 
     def rhs(time, state):
+        reached(time)
         K, G = coefficients(time)
         return np.concatenate([state[n:], K @ state[:n] + G @ state[n:]])
 
     extra = {"jac": jacobian} if method in _IMPLICIT else {}
-    y0 = np.concatenate([f0, fdot0])
-    if t[-1] == 0.0:
-        states, evaluations = y0[:, None], 0
-    else:
-        result = solve_ivp(rhs, (0.0, t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol,
-                           **extra)
-        if not result.success:
-            raise RuntimeError(f"solve_ivp ({method}) failed: {result.message}")
-        states, evaluations = result.y, result.nfev
-    return Solution.of(case, t, states[:n], states[n:], evaluations=evaluations)
+    result = solve_ivp(rhs, (0.0, t[-1]), np.concatenate([f0, fdot0]), method=method, t_eval=t,
+                       rtol=rtol, atol=atol, **extra)
+    if not result.success:
+        raise RuntimeError(f"solve_ivp ({method}) failed: {result.message}")
+    return result.y[:n], result.y[n:], result.nfev
 
 
 def square_exact(case, t):
@@ -86,6 +102,9 @@ def square_exact(case, t):
     is applied through the eigen-decomposition H = V diag(μ) V⁻¹ (as the paper suggests), once
     for all times. With ``axial_inertia`` (L̈/L = -c²/4L⁴ turns A into A - E in Eq. 7) the
     coefficients stay constant in s and D gains E/4, E = ``beam_axial_matrix(n)``.
+
+    Returns a ``Solution`` at ``t`` (s): f in m^(3/2), ḟ in m^(3/2)/s, the tip deflection in m;
+    ``evaluations`` None.
     """
     if not isinstance(case.system, Beam) or not isinstance(case.schedule, SquareLinear):
         raise ValueError("square_exact needs a Beam case with a SquareLinear schedule (Eq. 23)")

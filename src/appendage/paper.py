@@ -57,7 +57,8 @@ CASE_NAMES = tuple(_CASES)
 
 
 def paper_case(name):
-    """The paper's case ``name``: "uniform", "exponential", "square" or "tether"."""
+    """The paper's case ``name``: "uniform", "exponential", "square" or "tether". Returns a new
+    ``Case`` (Tables 1, 2; f0 in m^(3/2) for the beams, m for the tether)."""
     if name not in _CASES:
         raise ValueError(f"name must be one of {', '.join(map(repr, CASE_NAMES))}; got {name!r}")
     return _CASES[name]()

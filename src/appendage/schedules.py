@@ -7,6 +7,8 @@ import numpy as np
 
 from . import validation
 
+_STATIC = "a fixed length is not a deployment or a retrieval"
+
 
 class Schedule:
     """A length law L(t). Subclasses give ``_length``, ``_rate`` (L̇) and ``_acceleration`` (L̈);
@@ -15,11 +17,11 @@ class Schedule:
     L0: float
 
     def zero_time(self):
-        """The first time t > 0 at which L(t) reaches zero (``inf`` if never)."""
+        """The first time t > 0 at which L(t) reaches zero, s (``inf`` if never)."""
         return np.inf
 
     def check_positive(self, t_end):
-        """Raise unless L(t) > 0 for all t in [0, t_end]."""
+        """Raise (ValueError) unless L(t) > 0 for all t in [0, t_end] (s); returns None."""
         if self.zero_time() <= t_end:
             raise ValueError(
                 f"{self!r} reaches zero length at t = {self.zero_time():g} s, inside "
@@ -48,21 +50,22 @@ class Schedule:
         return self._acceleration(self._t(t))
 
     def relative_rates(self, t):
-        """(L, L̇/L, L̈/L) at a time t already checked to be in range (the integrator's fast path)."""
+        """(L, L̇/L, L̈/L) in m, 1/s and 1/s² at a time t already checked to be in range (the
+        integrator's fast path)."""
         L = self._length(t)
         return L, self._rate(t) / L, self._acceleration(t) / L
 
 
 @dataclass(frozen=True)
 class Uniform(Schedule):
-    """L = L0 + V t (Eq. 9); V > 0 deploys, V < 0 retracts."""
+    """L = L0 + V t (Eq. 9), L0 in m and V in m/s; V > 0 deploys, V < 0 retracts (V ≠ 0)."""
 
     L0: float
     V: float
 
     def __post_init__(self):
         object.__setattr__(self, "L0", validation.positive("L0", self.L0))
-        object.__setattr__(self, "V", validation.finite("V", self.V))
+        object.__setattr__(self, "V", validation.nonzero("V", self.V, _STATIC))
 
     def zero_time(self):
         return -self.L0 / self.V if self.V < 0 else np.inf
@@ -79,7 +82,8 @@ class Uniform(Schedule):
 
 @dataclass(frozen=True)
 class Exponential(Schedule):
-    """L = L0 exp(rate t): Eq. 17 with b = rate; Eq. 37 with c = -rate (rate < 0 retrieves)."""
+    """L = L0 exp(rate_constant t), L0 in m and rate_constant in 1/s (≠ 0): Eq. 17 with
+    b = rate_constant; Eq. 37 with c = -rate_constant (rate_constant < 0 retrieves)."""
 
     L0: float
     rate_constant: float
@@ -87,7 +91,7 @@ class Exponential(Schedule):
     def __post_init__(self):
         object.__setattr__(self, "L0", validation.positive("L0", self.L0))
         object.__setattr__(self, "rate_constant",
-                           validation.finite("rate_constant", self.rate_constant))
+                           validation.nonzero("rate_constant", self.rate_constant, _STATIC))
 
     def _length(self, t):
         return self.L0 * np.exp(self.rate_constant * t)
@@ -101,14 +105,14 @@ class Exponential(Schedule):
 
 @dataclass(frozen=True)
 class SquareLinear(Schedule):
-    """L² = L0² + c t (Eq. 23); c > 0 deploys, c < 0 retracts."""
+    """L² = L0² + c t (Eq. 23), L0 in m and c in m²/s; c > 0 deploys, c < 0 retracts (c ≠ 0)."""
 
     L0: float
     c: float
 
     def __post_init__(self):
         object.__setattr__(self, "L0", validation.positive("L0", self.L0))
-        object.__setattr__(self, "c", validation.finite("c", self.c))
+        object.__setattr__(self, "c", validation.nonzero("c", self.c, _STATIC))
 
     def zero_time(self):
         return -self.L0**2 / self.c if self.c < 0 else np.inf

@@ -35,7 +35,8 @@ def _root(i):
 
 
 def cantilever_roots(n):
-    """The first ``n`` roots λ_1 < ... < λ_n of 1 + cosh λ cos λ = 0 (Eq. 6c)."""
+    """The first ``n`` roots λ_1 < ... < λ_n of 1 + cosh λ cos λ = 0 (Eq. 6c), dimensionless,
+    as an array of shape (n,)."""
     n = validation.count("n", n, MAX_MODES)
     return np.array([_root(i) for i in range(1, n + 1)])
 
@@ -60,7 +61,8 @@ def _coefficients(lam):
 def cantilever_shape(i, xi, derivative=0):
     """The cantilever shape function φ̂_i(ξ) of Eq. 6a, or its ``derivative``-th ξ-derivative.
 
-    Orthonormal on [0, 1], φ̂_i(0) = φ̂_i'(0) = 0, φ̂_i''(1) = φ̂_i'''(1) = 0, |φ̂_i(1)| = 2.
+    Orthonormal on [0, 1], φ̂_i(0) = φ̂_i'(0) = 0, φ̂_i''(1) = φ̂_i'''(1) = 0, abs(φ̂_i(1)) = 2.
+    Dimensionless (ξ = y/L), of the shape of ``xi``.
     """
     i = validation.count("i", i, MAX_MODES)
     k = _check_derivative(derivative)
@@ -73,7 +75,8 @@ def cantilever_shape(i, xi, derivative=0):
 
 
 def string_shape(i, xi, derivative=0):
-    """The string (tether) shape function φ_i(ξ) = √2 sin(iπξ) of Eq. 34b, or its derivative."""
+    """The string (tether) shape function φ_i(ξ) = √2 sin(iπξ) of Eq. 34b, or its derivative.
+    Dimensionless (ξ = y/L), of the shape of ``xi``."""
     i = validation.count("i", i, MAX_MODES)
     k = _check_derivative(derivative)
     xi = _check_xi(xi)

@@ -62,6 +62,9 @@ class Beam:
     observed_xi = 1.0
     """Where ``Solution.deflection`` is taken: the tip, ξ = y/L = 1."""
 
+    length_exponent = -0.5
+    """e in u = L^e Σ f_i φ̂_i(ξ) (Eq. 5a): f_i is in m^(1 - e) = m^(3/2)."""
+
     def __post_init__(self):
         object.__setattr__(self, "EI", validation.positive("EI", self.EI))
         object.__setattr__(self, "m", validation.positive("m", self.m))
@@ -73,12 +76,13 @@ class Beam:
         return not self.axial_inertia
 
     def matrices(self, n):
-        """(A, B) of Eqs. 8a, 8b."""
+        """(A, B) of Eqs. 8a, 8b: dimensionless n × n arrays."""
         return beam_matrices(n)
 
     def axial_force_terms(self, n):
         """(E, j, K0): the switches add K0 - (L̈/L)(E + diag(j) / L⁴) to C of Eq. 7. With
-        ``axial_inertia``, E = ``beam_axial_matrix(n)`` (from m L̈ ∫v dy, v of Eq. 1); j = K0 = 0."""
+        ``axial_inertia``, E = ``beam_axial_matrix(n)`` (from m L̈ ∫v dy, v of Eq. 1); j = K0 = 0.
+        Units: E dimensionless, j in m⁴, K0 in 1/s²."""
         E = beam_axial_matrix(n) if self.axial_inertia else np.zeros((n, n))
         return E, np.zeros(n), np.zeros((n, n))
 
@@ -89,20 +93,23 @@ class Beam:
         return scale * np.asarray(L, dtype=float) * (1.0 - np.asarray(xi, dtype=float))
 
     def coefficients(self, n, schedule):
-        """The function t -> (K, G) of f̈ = K f + G ḟ (Eq. 7) for ``n`` modes under ``schedule``."""
+        """The function t -> (K, G) of f̈ = K f + G ḟ (Eq. 7) for ``n`` modes under ``schedule``:
+        n × n arrays, K in 1/s², G in 1/s."""
         return _coefficients(self, n, schedule)
 
     def stiffness_law(self, n):
         """(k, p) with the diagonal of C = Λ (Eq. 8c) equal to k / L^p: k_i = EI λ_i⁴ / m, p = 4
-        (the switches leave this bare law unchanged)."""
+        (the switches leave this bare law unchanged); k in m⁴/s²."""
         return self.EI * cantilever_roots(n) ** 4 / self.m, 4
 
     def stiffness(self, L, n):
-        """The diagonal of C = Λ (Eq. 8c), EI λ_i⁴ / (m L⁴), shape (n,) + shape of L."""
+        """The diagonal of C = Λ (Eq. 8c), EI λ_i⁴ / (m L⁴), in 1/s², shape (n,) + shape
+        of L."""
         return _stiffness(self, L, n)
 
     def displacement(self, f, L, xi):
-        """u(ξL, t) = L^(-1/2) Σ f_i φ̂_i(ξ) (Eqs. 5a, 6a), modal coordinates f of shape (n, ...)."""
+        """u(ξL, t) (m) = L^(-1/2) Σ f_i φ̂_i(ξ) (Eqs. 5a, 6a), modal coordinates f of shape
+        (n, ...) in m^(3/2)."""
         shapes = np.array([cantilever_shape(i, xi) for i in range(1, len(f) + 1)])
         return np.tensordot(shapes, f, axes=(0, 0)) / np.sqrt(L)
 
@@ -127,6 +134,9 @@ class Tether:
     observed_xi = 0.5
     """Where ``Solution.deflection`` is taken: the midpoint, ξ = y/L = 1/2."""
 
+    length_exponent = 0.0
+    """e in u = L^e Σ f_i φ_i(ξ) (Eq. 34a): f_i is in m."""
+
     def __post_init__(self):
         object.__setattr__(self, "ms", validation.positive("ms", self.ms))
         object.__setattr__(self, "rho", validation.positive("rho", self.rho))
@@ -140,7 +150,7 @@ class Tether:
         return not (self.tether_weight or self.axial_inertia)
 
     def matrices(self, n):
-        """(A, B) of Eqs. 36a, 36b."""
+        """(A, B) of Eqs. 36a, 36b: dimensionless n × n arrays."""
         return tether_matrices(n)
 
     def tension(self, L, xi=0.0, acceleration=0.0):
@@ -158,7 +168,8 @@ class Tether:
     def axial_force_terms(self, n):
         """(E, j, K0): the switches add K0 - (L̈/L)(E + diag(j) / L) to C of Eq. 35, Eq. 36c with
         T(ξ) of ``tension``. ``axial_inertia``: E of ``tether_tension_matrices`` (T ∝ 1 - ξ) and
-        j_i = (ms/ρ) i²π² (uniform -ms L̈); ``tether_weight``: K0 = (3Ω²/2) W (T ∝ 1 - ξ²)."""
+        j_i = (ms/ρ) i²π² (uniform -ms L̈); ``tether_weight``: K0 = (3Ω²/2) W (T ∝ 1 - ξ²).
+        Units: E dimensionless, j in m, K0 in 1/s²."""
         E, W = tether_tension_matrices(n)
         zero = np.zeros((n, n))
         if self.axial_inertia:
@@ -168,19 +179,23 @@ class Tether:
         return E, j, 1.5 * self.Omega**2 * W if self.tether_weight else zero
 
     def coefficients(self, n, schedule):
-        """The function t -> (K, G) of f̈ = K f + G ḟ (Eq. 35) for ``n`` modes under ``schedule``."""
+        """The function t -> (K, G) of f̈ = K f + G ḟ (Eq. 35) for ``n`` modes under ``schedule``:
+        n × n arrays, K in 1/s², G in 1/s."""
         return _coefficients(self, n, schedule)
 
     def stiffness_law(self, n):
         """(k, p) with the diagonal of C (Eq. 36c, T = 3 ms Ω² L) equal to k / L^p:
-        k_i = 3 ms Ω² i²π² / ρ, p = 1 (the switches leave this bare law unchanged)."""
+        k_i = 3 ms Ω² i²π² / ρ, p = 1 (the switches leave this bare law unchanged);
+        k in m/s²."""
         return 3.0 * self.ms * self.Omega**2 * (np.arange(1, n + 1) * np.pi) ** 2 / self.rho, 1
 
     def stiffness(self, L, n):
-        """The diagonal of C (Eq. 36c with uniform T), T i²π² / (ρ L²), shape (n,) + shape of L."""
+        """The diagonal of C (Eq. 36c with uniform T), T i²π² / (ρ L²), in 1/s², shape
+        (n,) + shape of L."""
         return _stiffness(self, L, n)
 
     def displacement(self, f, L, xi):
-        """u(ξL, t) = Σ f_i √2 sin(iπξ) (Eqs. 34a, 34b), modal coordinates f of shape (n, ...)."""
+        """u(ξL, t) (m) = Σ f_i √2 sin(iπξ) (Eqs. 34a, 34b), modal coordinates f of shape (n, ...)
+        in m."""
         shapes = np.array([string_shape(i, xi) for i in range(1, len(f) + 1)])
         return np.tensordot(shapes, f, axes=(0, 0))

@@ -25,6 +25,15 @@ def finite(name, value):
     return value
 
 
+def nonzero(name, value, meaning):
+    """Return ``value`` as a float, or raise unless it is a finite real number other than 0;
+    ``meaning`` says why 0 is not allowed."""
+    value = finite(name, value)
+    if value == 0:
+        raise ValueError(f"{name} must be a finite real number other than 0 ({meaning}), got 0")
+    return value
+
+
 def count(name, value, upper):
     """Return ``value`` as an int, or raise unless it is an integer in [1, upper]."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
@@ -34,8 +43,9 @@ def count(name, value, upper):
     return int(value)
 
 
-def finite_vector(name, values):
-    """Return ``values`` as a 1-D float array with at least one entry, all finite."""
+def finite_vector(name, values, bound=None):
+    """Return ``values`` as a 1-D float array with at least one entry, all finite (and at most
+    ``bound`` in magnitude if given)."""
     message = f"{name} must be a non-empty 1-D sequence of finite numbers, got {values!r}"
     try:
         array = np.asarray(values, dtype=float)
@@ -43,6 +53,9 @@ def finite_vector(name, values):
         raise ValueError(message) from None
     if array.ndim != 1 or array.size == 0 or not np.all(np.isfinite(array)):
         raise ValueError(message)
+    if bound is not None and np.abs(array).max() > bound:
+        raise ValueError(f"{name} must lie in [-{bound:g}, {bound:g}], got an entry of "
+                         f"{array[np.abs(array).argmax()]:g}")
     return array
 
 

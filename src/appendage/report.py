@@ -1,0 +1,197 @@
+"""One case solved every way the paper solves it, for a designer: the numerical solution, the
+exact Bessel and the asymptotic forms where the case has them, and a short text summary
+(frequencies, amplitude growth against the L^(1/2) or L^(-1/4) law, the smallest Bessel argument
+and whether the asymptotic form holds there). ``python -m appendage simulate`` writes it out as
+CSV, a figure and the summary."""
+
+import textwrap
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .analytical import bessel_arguments, uncoupled
+from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_argument_error
+from .casefile import describe
+from .comparison import Comparison, compare
+from .envelopes import fit_exponent, modal_amplitude, modal_frequency
+from .numerical import integrate
+from .systems import Beam
+
+LAWS = {"Beam": (0.5, "L^(1/2)"), "Tether": (-0.25, "L^(-1/4)")}
+"""The paper's amplitude law for each system: exponent and its name."""
+
+
+@dataclass(frozen=True, eq=False)
+class Report:
+    """``case`` solved: ``numerical`` (a Solution on ``t``), and, where the case has a closed form,
+    ``comparison`` (the Comparison of Figs. 2-5) and ``bessel`` (the exact uncoupled form on
+    ``t``, None for the square-linear case, whose Eq. 31 is both forms); ``closed_form`` says
+    why there is none otherwise; ``warnings``, the messages of ``AsymptoticValidityWarning``."""
+
+    case: object
+    t: np.ndarray
+    numerical: object
+    comparison: Comparison | None
+    bessel: object
+    closed_form: str
+    method: str
+    rtol: float
+    warnings: list = field(default_factory=list)
+
+
+def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
+    """Solve ``case``: ``integrate`` with ``method`` and ``rtol`` on ``points`` evenly spaced times
+    (plus the grids of ``compare``), and the closed forms where the case has them. ``progress``:
+    a progress bar on a terminal. Returns a ``Report``."""
+    try:
+        uncoupled(case, [0.0], form="bessel", library="scipy")
+        closed_form = ""
+    except ValueError as error:
+        closed_form = str(error)
+    if closed_form:
+        t = np.linspace(0.0, case.t_end, points)
+        numerical = integrate(case, t, method=method, rtol=rtol, progress=progress)
+        return Report(case=case, t=t, numerical=numerical, comparison=None, bessel=None,
+                      closed_form=closed_form, method=method, rtol=rtol)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", AsymptoticValidityWarning)
+        comparison = compare(case, n_dense=points, method=method, rtol=rtol, progress=progress)
+    messages = [str(w.message) for w in caught if issubclass(w.category, AsymptoticValidityWarning)]
+    for w in caught:  # anything else is the caller's to see
+        if not issubclass(w.category, AsymptoticValidityWarning):
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    t = comparison.t
+    has_bessel = comparison.exact is None
+    bessel = uncoupled(case, t, form="bessel", library="scipy") if has_bessel else None
+    return Report(case=case, t=t, numerical=comparison.numerical, comparison=comparison,
+                  bessel=bessel, closed_form="", method=method, rtol=rtol, warnings=messages)
+
+
+def table(report):
+    """The columns of the CSV: (header, 2-D array) with t (s), L (m) and the deflections (m)
+    of the numerical, exact Bessel and asymptotic solutions that the case has."""
+    columns = {"t_s": report.t, "L_m": report.numerical.length,
+               "numerical_m": report.numerical.deflection}
+    if report.comparison is not None:
+        if report.bessel is not None:
+            columns["bessel_m"] = report.bessel.deflection
+        columns["asymptotic_m"] = report.comparison.asymptotic.deflection
+    return list(columns), np.column_stack(list(columns.values()))
+
+
+def _where(case):
+    return "tip" if isinstance(case.system, Beam) else "midpoint"
+
+
+def summary(report):
+    """The text summary of ``report``: lines of fixed format (deterministic for a given case)."""
+    case, numerical = report.case, report.numerical
+    n = numerical.f.shape[0]
+    lines = [describe(case),
+             f"initial {_where(case)} deflection {numerical.deflection[0]:.4g} m; modes "
+             f"integrated n = {n} ({report.method}, rtol = {report.rtol:g}); "
+             f"{len(report.t)} output times"]
+    omega = modal_frequency(case, np.array([0.0, case.t_end]))
+    try:
+        nu, z = bessel_arguments(case, report.t)
+    except ValueError:
+        nu = z = None
+    lines.append("")
+    header = f"{'mode':>4}  {'f start (Hz)':>12}  {'f end (Hz)':>12}"
+    if z is not None:
+        header += f"  {'order nu':>8}  {'z start':>9}  {'z end':>9}  {'z min':>9}  " \
+                  f"{'error at z min':>14}"
+    lines.append(header)
+    for i in range(n):
+        row = f"{i + 1:>4}  {omega[i, 0] / (2 * np.pi):>12.5g}  {omega[i, 1] / (2 * np.pi):>12.5g}"
+        if z is not None:
+            error = float(large_argument_error(nu[i], z[i].min()))
+            row += (f"  {nu[i]:>8.4f}  {z[i, 0]:>9.4g}  {z[i, -1]:>9.4g}  {z[i].min():>9.4g}  "
+                    f"{100 * error:>12.3g} %")
+        lines.append(row)
+    lines.append("")
+    lines += _growth(report)
+    lines.append("")
+    lines += _validity(report, nu, z)
+    return "\n".join(lines) + "\n"
+
+
+def _growth(report):
+    """Amplitude growth of the mode that starts largest, against the paper's law."""
+    case, numerical = report.case, report.numerical
+    amplitude = modal_amplitude(case, numerical)
+    mode = int(np.argmax(amplitude.deflection[:, 0]))
+    a = amplitude.deflection[mode]
+    L = numerical.length
+    exponent, law = LAWS[type(case.system).__name__]
+    lines = [f"amplitude of mode {mode + 1} at the {_where(case)}: {a[0]:.4g} m at L = "
+             f"{L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth x{a[-1] / a[0]:.4g}; "
+             f"the {law} law gives x{(L[-1] / L[0]) ** exponent:.4g}"]
+    if np.all(a > 0):
+        fit = fit_exponent(L, a)
+        lines.append(f"fitted exponent of that amplitude against L: {fit.exponent:.4f} "
+                     f"(law {exponent:g}; largest departure from the fitted power law "
+                     f"{100 * fit.max_deviation:.2g} %)")
+    lines.append(f"peak |deflection| {np.abs(numerical.deflection).max():.4g} m; final "
+                 f"deflection {numerical.deflection[-1]:.4g} m")
+    return lines
+
+
+def _validity(report, nu, z):
+    """Whether the closed forms hold: the smallest Bessel argument, the warning, the differences."""
+    if report.comparison is None:
+        return [f"no closed form: {report.closed_form}"]
+    lines = []
+    if z is None:
+        lines.append("the square-linear law has no Bessel form: Eq. 31 solves the uncoupled "
+                     "Eq. 30 exactly, so it has no large-argument approximation to check")
+    else:
+        started = (report.case.f0 != 0) | (report.case.fdot0 != 0)
+        smallest = np.where(started, z.min(axis=1), np.inf)
+        i = int(np.argmin(smallest))
+        k = int(np.argmin(z[i]))
+        lines.append(f"smallest Bessel argument of a started mode: z = {z[i, k]:.4g} (mode {i + 1}, "
+                     f"order nu = {nu[i]:.4g}, t = {report.t[k]:.4g} s), where the "
+                     f"large-argument form errs by "
+                     f"{100 * float(large_argument_error(nu[i], z[i, k])):.3g} % of the envelope")
+        errors = np.where(started, large_argument_error(nu, z.min(axis=1)), 0.0)
+        failing = np.flatnonzero(errors > ASYMPTOTIC_TOLERANCE)
+        if failing.size:
+            lines.append(f"the asymptotic form does NOT hold for mode(s) "
+                         f"{', '.join(str(m + 1) for m in failing)}: its error exceeds "
+                         f"{100 * ASYMPTOTIC_TOLERANCE:g} % there (see the warning)")
+        else:
+            lines.append(f"the asymptotic form holds for every started mode: its error stays "
+                         f"at or below {100 * errors.max():.3g} % (threshold "
+                         f"{100 * ASYMPTOTIC_TOLERANCE:g} %)")
+    for message in report.warnings:
+        lines += textwrap.wrap(f"warning (AsymptoticValidityWarning): {message}", 100,
+                               subsequent_indent="  ", break_on_hyphens=False)
+    for key, error in report.comparison.errors().items():
+        lines.append(f"max |{key}| over the run: {100 * error.max() / report.comparison.peak:.3g} "
+                     f"% of the peak deflection")
+    return lines
+
+
+def write(report, out, stem, formats=("png", "svg", "pdf")):
+    """Write ``report`` to the directory ``out``: ``stem``.csv, the figure (``stem``.png, .svg,
+    .pdf) and ``stem``-summary.txt. Returns the paths written."""
+    import matplotlib.pyplot as plt
+
+    from .figures import case_figure, save_figure, solution_figure
+
+    out = Path(out)
+    header, values = table(report)
+    csv = out / f"{stem}.csv"
+    np.savetxt(csv, values, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+    if report.comparison is None:
+        fig = solution_figure(report.case, report.numerical)
+    else:
+        fig = case_figure(report.comparison)
+    paths = [csv, *save_figure(fig, out / stem, formats)]
+    plt.close(fig)
+    text = out / f"{stem}-summary.txt"
+    text.write_text(summary(report), encoding="utf-8")
+    return [*paths, text]

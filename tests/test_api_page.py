@@ -1,0 +1,119 @@
+"""The API reference (book/api.md) covers the public interface, without building the book.
+
+Every name of ``appendage.__all__`` (but ``__version__``) is the target of an autodoc directive
+of book/api.md, every directive's target imports, the package docstring (``help(appendage)``)
+names every public name, and every public callable, and every public method and property of the
+public classes, has a docstring that says what it returns: the word "return(s)", a unit, or
+"dimensionless" (or "True if" for a predicate).
+"""
+
+import importlib
+import inspect
+import re
+from pathlib import Path
+
+import pytest
+
+import appendage
+
+ROOT = Path(__file__).resolve().parents[1]
+PAGE = ROOT / "book" / "api.md"
+DIRECTIVE = re.compile(r"^\s*\.\.\s+auto(function|class|data|exception|method|attribute|property)"
+                       r"::\s*([\w.]+)\s*$", re.MULTILINE)
+PUBLIC = [name for name in appendage.__all__ if name != "__version__"]
+
+# What a docstring must contain to say what it returns: the word, or a unit of the result.
+RETURNS = re.compile(
+    r"\breturns?\b|\bdimensionless\b|\bTrue if\b"
+    r"|m\^\(3/2\)|rad/s|\brad\b|\bm/s|\b1/s|m²/s|m⁴/s²|\bN m²|\bkg\b"
+    r"|\((?:m|s|N)[),]|\bin (?:m|s|N|metres|seconds)\b|, (?:m|s)\.|\b(?:m|s), ",
+    re.IGNORECASE)
+
+
+def _resolve(target):
+    """The object a dotted path names: the longest importable module prefix, then attributes."""
+    parts = target.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        for attribute in parts[cut:]:
+            obj = getattr(obj, attribute)
+        return obj
+    raise ImportError(target)
+
+
+@pytest.fixture(scope="module")
+def targets():
+    found = [m.group(2) for m in DIRECTIVE.finditer(PAGE.read_text(encoding="utf-8"))]
+    assert found, f"{PAGE} has no autodoc directive"
+    return found
+
+
+def test_every_target_imports(targets):
+    broken = []
+    for target in targets:
+        try:
+            _resolve(target)
+        except (ImportError, AttributeError) as error:
+            broken.append(f"{target}: {error!r}")
+    assert not broken, "book/api.md documents names that do not exist:\n" + "\n".join(broken)
+
+
+def test_every_public_name_is_documented(targets):
+    documented = [_resolve(t) for t in targets]
+    missing = [name for name in PUBLIC
+               if not any(getattr(appendage, name) is obj for obj in documented)]
+    assert not missing, (f"names of appendage.__all__ without an autofunction/autoclass/autodata "
+                         f"line in book/api.md: {missing}")
+
+
+def test_help_lists_every_public_name():
+    doc = appendage.__doc__ or ""
+    missing = [name for name in PUBLIC if not re.search(rf"(?<![\w.]){re.escape(name)}\b", doc)]
+    assert not missing, f"the package docstring (help(appendage)) does not list {missing}"
+
+
+def _public_callables():
+    """(qualified name, object) of every public callable, and of the public methods and
+    properties the public classes define in the package."""
+    for name in PUBLIC:
+        obj = getattr(appendage, name)
+        if not callable(obj):
+            continue
+        yield name, obj
+        if not inspect.isclass(obj) or issubclass(obj, BaseException):
+            continue
+        for klass in obj.__mro__:
+            if not klass.__module__.startswith("appendage"):
+                continue
+            for member, value in vars(klass).items():
+                if member.startswith("_"):
+                    continue
+                if isinstance(value, (staticmethod, classmethod)):
+                    value = value.__func__
+                if inspect.isfunction(value) or isinstance(value, property):
+                    yield f"{name}.{member}", getattr(obj, member) \
+                        if not isinstance(value, property) else value
+
+
+def test_public_callables_say_what_they_return():
+    silent = []
+    for name, obj in _public_callables():
+        doc = inspect.getdoc(obj) or ""
+        if not doc.strip():
+            silent.append(f"{name}: no docstring")
+        elif not inspect.isclass(obj) and not RETURNS.search(doc):
+            silent.append(f"{name}: {doc.splitlines()[0][:80]!r}")
+    assert not silent, ("docstrings that do not say what they return (with units):\n"
+                        + "\n".join(silent))
+
+
+def test_the_check_is_not_vacuous():
+    assert RETURNS.search("Returns (f0, fdot0).")
+    assert RETURNS.search("u(ξL, t) (m) = Σ f_i φ_i")
+    assert not RETURNS.search("Integrate the coupled Eq. 7 (beam) or Eq. 35 (tether).")
+    assert not RETURNS.search("The paper's case ``name``: one of its four cases.")
+    names = [name for name, _ in _public_callables()]
+    assert "integrate" in names and "Solution.of" in names and "Uniform.length" in names
