@@ -9,6 +9,8 @@ chapters:
   - file: book/assumptions
   - file: book/amplitude-laws
   - file: book/fast
+  - file: book/own
   - file: book/errata
   - file: book/reproduce
+  - file: book/api
   - file: book/references

@@ -4,18 +4,18 @@ asymptotic (large-argument), with their constants fitted to the case's initial c
 Neglecting the coupling (off-diagonal A, B), each modal coordinate obeys a scalar ODE whose exact
 solution is a Bessel form f_i = P(t) [C_1 J_ν(z_i) + C_2 Y_ν(z_i)] with z_i = κ_i w(t):
 
-========================  ==========  ===============  ====================  =====================
-case                      P(t)        w(t)             κ_i                   ν_i
-========================  ==========  ===============  ====================  =====================
-uniform beam (Eq. 15)     L^(1/2)     1 / L            β_i (Eq. 15)          (1 + 4 B_ii)^(1/2) / 2
-exponential beam (Eq. 21) 1           (L_i / L)²       β_ie (Eq. 20)         B_ii^(1/2) / 2
-exponential tether (41)   τ           (L_o / L)^(1/2)  λ_i (Eq. 40b)         (1 + 4 h_i)^(1/2)
-========================  ==========  ===============  ====================  =====================
+=========================  ==========  ===============  ====================  =====================
+case                       P(t)        w(t)             κ_i                   ν_i
+=========================  ==========  ===============  ====================  =====================
+uniform beam (Eq. 15)      L^(1/2)     1 / L            β_i (Eq. 15)          (1 + 4 B_ii)^(1/2) / 2
+exponential beam (Eq. 21)  1           (L_i / L)²       β_ie (Eq. 20)         B_ii^(1/2) / 2
+exponential tether (41)    τ           (L_o / L)^(1/2)  λ_i (Eq. 40b)         (1 + 4 h_i)^(1/2)
+=========================  ==========  ===============  ====================  =====================
 
 (Eq. 21b prints ν_i = B_ii / 4: the order solves ν² = B_ii / 4.) J_ν, Y_ν is used in place of the
-paper's J_ν, J_-ν, which are dependent for integer ν. The asymptotic forms (Eqs. 16, 22, 42) are the
-large-argument limit f_i = D_i P z^(-1/2) cos(z + Ψ_i); the square-linear case has no Bessel form:
-its uncoupled equation (Eq. 30) has constant coefficients in s = ln L², and Eq. 31,
+paper's J_ν, J_(-ν), which are dependent for integer ν. The asymptotic forms (Eqs. 16, 22, 42) are
+the large-argument limit f_i = D_i P z^(-1/2) cos(z + Ψ_i); the square-linear case has no Bessel
+form: its uncoupled equation (Eq. 30) has constant coefficients in s = ln L², and Eq. 31,
 f_i = L A_i cos(2 (D_ii - 1/4)^(1/2) ln L + Ψ_i), is exact for both forms.
 
 The systems' switches add the diagonals of their axial-force terms (``system.axial_force_terms``;
@@ -297,15 +297,31 @@ def uncoupled(case, t, form="bessel", library="mpmath"):
             f, fdot = _bessel(case, t, bessel_form, library)
         else:
             f, fdot = _asymptotic(case, t, bessel_form)
-            _warn_if_invalid(case, t, bessel_form, f)
+            invalid = _invalid_modes(case, t, bessel_form, f)
+            if invalid:
+                warnings.warn(f"the large-argument (asymptotic) form errs by more than "
+                              f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: " + "; ".join(invalid)
+                              + ". Use form='bessel'.", AsymptoticValidityWarning, stacklevel=2)
     return Solution.of(case, t, f, fdot)
 
 
-def _warn_if_invalid(case, t, form, asymptotic):
-    """Warn (``AsymptoticValidityWarning``) for each started mode whose Bessel argument falls below
-    ``threshold_argument`` in the run: where, by how much (ε of asymptotics.py, exact, and its
-    DLMF 10.17.14 bound) and what that did to this run (asymptotic - exact Bessel solution, by
-    scipy.special, relative to the mode's peak)."""
+def asymptotic_validity(case, t):
+    """Where the large-argument (asymptotic) form of ``case`` fails over the times ``t`` (s): one
+    sentence for each started mode whose Bessel argument falls below
+    ``asymptotics.threshold_argument`` (where the form errs by more than 10 % of the envelope),
+    saying when and by how much; an empty list if none does, or if the case has no Bessel form
+    (the square-linear Eq. 31 is exact). The sentences of ``AsymptoticValidityWarning``."""
+    if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
+        return []
+    t = case.times(t)
+    form = _bessel_form(case)
+    return _invalid_modes(case, t, form, _asymptotic(case, t, form)[0])
+
+
+def _invalid_modes(case, t, form, asymptotic):
+    """The sentences of ``asymptotic_validity`` for the asymptotic solution f = ``asymptotic``:
+    where (ε of asymptotics.py, exact, and its DLMF 10.17.14 bound) and what that did to this
+    run (asymptotic - exact Bessel solution, by scipy.special, relative to the mode's peak)."""
     z = np.outer(form.kappa, form.w(t))
     worst = z.argmin(axis=1)
     z_min = z[np.arange(case.n), worst]
@@ -313,7 +329,7 @@ def _warn_if_invalid(case, t, form, asymptotic):
     invalid = np.flatnonzero((large_argument_error(form.nu, z_min) > ASYMPTOTIC_TOLERANCE)
                              & started)
     if invalid.size == 0:
-        return
+        return []
     exact, _ = _bessel(case, t, form, "scipy")
     length = case.schedule.length(t)
     lines = []
@@ -331,6 +347,4 @@ def _warn_if_invalid(case, t, form, asymptotic):
             f"the envelope (DLMF 10.17.14 bound {100 * dlmf_bound(nu, z_min[i]):.3g} %); over "
             f"this run the asymptotic solution differs from the exact Bessel one by up to "
             f"{100 * run:.3g} % of this mode's peak")
-    warnings.warn(f"the large-argument (asymptotic) form errs by more than "
-                  f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: " + "; ".join(lines)
-                  + ". Use form='bessel'.", AsymptoticValidityWarning, stacklevel=3)
+    return lines
