@@ -18,7 +18,7 @@ real z > 0) bounds the relative error of the leading term by
 
 import numpy as np
 from scipy.optimize import brentq
-from scipy.special import hankel1
+from scipy.special import hankel1e
 
 ASYMPTOTIC_TOLERANCE = 0.10
 """``uncoupled(form="asymptotic")`` warns when ε(ν_i, z_i) exceeds this during the run (10 %)."""
@@ -35,12 +35,13 @@ class AsymptoticValidityWarning(UserWarning):
 def large_argument_error(nu, z):
     """ε(ν, z) of the module docstring (dimensionless, 0.01 = 1 % of the envelope): the largest
     relative error of the leading large-argument term in a solution of Bessel's equation of order
-    ``nu`` at argument ``z`` > 0, by scipy.special.hankel1. Broadcasts ``nu`` against ``z``."""
+    ``nu`` at argument ``z`` > 0, by scipy.special.hankel1e (H_ν^(1)(z) exp(-iz), so that the
+    phase z is never rounded). Broadcasts ``nu`` against ``z``."""
     nu, z = np.broadcast_arrays(np.asarray(nu, dtype=float), np.asarray(z, dtype=float))
     if not (np.all(np.isfinite(nu)) and np.all(np.isfinite(z)) and np.all(z > 0)):
         raise ValueError("nu must be finite and z finite and > 0")
-    exact = hankel1(nu, z)
-    leading = np.sqrt(2.0 / (np.pi * z)) * np.exp(1j * (z - nu * np.pi / 2 - np.pi / 4))
+    exact = hankel1e(nu, z)
+    leading = np.sqrt(2.0 / (np.pi * z)) * np.exp(-1j * (nu * np.pi / 2 + np.pi / 4))
     return np.abs(exact - leading) / np.abs(exact)
 
 
@@ -52,9 +53,10 @@ def dlmf_bound(nu, z):
 
 
 def threshold_argument(nu, tolerance=ASYMPTOTIC_TOLERANCE):
-    """The argument z* below which the large-argument form of order ``nu`` errs by more than
-    ``tolerance`` (ε(ν, z*) = tolerance, the largest such z; 0 if ε never reaches it, as at
-    ν = 1/2). Found by scipy.optimize.brentq in ln z, bracketed on a grid from 1e-6 to 1e9."""
+    """The argument z* (dimensionless, a float) below which the large-argument form of order
+    ``nu`` errs by more than ``tolerance`` (ε(ν, z*) = tolerance, the largest such z; 0 if ε
+    never reaches it, as at ν = 1/2). Found by scipy.optimize.brentq in ln z, bracketed on a grid
+    from 1e-6 to 1e9."""
     if not 0 < tolerance < 1:
         raise ValueError(f"tolerance must lie in (0, 1), got {tolerance!r}")
     excess = large_argument_error(nu, _Z_SEARCH) - tolerance

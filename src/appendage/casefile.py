@@ -37,7 +37,7 @@ import numpy as np
 from . import validation
 from .cases import MAX_INTEGRATED_MODES, Case
 from .initial import modes_from_deflection
-from .numerical import METHODS
+from .numerical import MAGNUS_RTOL, METHODS, SOLVE_IVP_RTOL
 from .schedules import Exponential, SquareLinear, Uniform
 from .systems import Beam, Tether
 
@@ -102,13 +102,18 @@ def _system(data, where):
 
 def _schedule(data, where):
     table = _table(data, "deployment", where)
-    law = table.get("law")
-    if law not in LAWS:
+    constants = tuple(constant for constant, _ in LAWS.values())
+    _keys(table, "deployment", ("law", "L0", "duration", "L_end", *constants),
+          ("law", "L0", "duration"))
+    law = table["law"]
+    if not isinstance(law, str) or law not in LAWS:
         raise ValueError(f"[deployment]: law must be one of {', '.join(map(repr, LAWS))}, "
                          f"got {law!r}")
     constant, cls = LAWS[law]
-    _keys(table, "deployment", ("law", "L0", "duration", "L_end", constant),
-          ("L0", "duration"))
+    other = [k for k in constants if k in table and k != constant]
+    if other:
+        raise ValueError(f"[deployment]: {other[0]} is not a constant of the {law} law "
+                         f"(its constant is {constant})")
     if ("L_end" in table) == (constant in table):
         raise ValueError(f"[deployment]: give exactly one of L_end (m) or {constant} for the "
                          f"{law} law")
@@ -138,12 +143,12 @@ def _initial(data, system, schedule, where):
     if (set(table) & by_deflection) and (set(table) & by_modes):
         raise ValueError("[initial]: give either deflection (with velocity, mix) or f0 and "
                          "fdot0, not both")
+    if set(table) & by_modes:
+        _keys(table, "initial", ("f0", "fdot0"), ("f0", "fdot0"))
+        return (validation.finite_vector("[initial] f0", table["f0"]),
+                validation.finite_vector("[initial] fdot0", table["fdot0"]))
+    _keys(table, "initial", ("deflection", "velocity", "mix"), ("deflection",))
     try:
-        if set(table) & by_modes:
-            _keys(table, "initial", ("f0", "fdot0"), ("f0", "fdot0"))
-            return (validation.finite_vector("[initial] f0", table["f0"]),
-                    validation.finite_vector("[initial] fdot0", table["fdot0"]))
-        _keys(table, "initial", ("deflection", "velocity", "mix"), ("deflection",))
         return modes_from_deflection(system, schedule, table["deflection"],
                                      table.get("velocity", 0.0), table.get("mix", (1.0,)))
     except ValueError as error:
@@ -159,12 +164,16 @@ def _settings(data, where):
     modes = table.get("modes")
     if modes is not None:
         modes = validation.count("[solve] modes", modes, MAX_INTEGRATED_MODES)
-    points = validation.count("[solve] points", table.get("points", 20_001), MAX_POINTS)
-    if points < 2:
-        raise ValueError(f"[solve] points must be an integer in [2, {MAX_POINTS}], got {points}")
-    return modes, Settings(method=method,
-                           rtol=validation.positive("[solve] rtol", table.get("rtol", 1e-10)),
-                           points=points)
+    points = table.get("points", 20_001)
+    if isinstance(points, bool) or not isinstance(points, int) or not 2 <= points <= MAX_POINTS:
+        raise ValueError(f"[solve] points must be an integer in [2, {MAX_POINTS}], got "
+                         f"{points!r}")
+    rtol = validation.positive("[solve] rtol", table.get("rtol", 1e-10))
+    low, high = MAGNUS_RTOL if method == "magnus" else SOLVE_IVP_RTOL
+    if not low <= rtol <= high:
+        raise ValueError(f"[solve] rtol must lie in [{low:.3g}, {high:g}] for method "
+                         f"{method!r}, got {rtol:g}")
+    return modes, Settings(method=method, rtol=rtol, points=points)
 
 
 def case_from_mapping(data, where="case"):
@@ -180,6 +189,10 @@ def case_from_mapping(data, where="case"):
     schedule, duration = _schedule(data, where)
     f0, fdot0 = _initial(data, system, schedule, where)
     modes, settings = _settings(data, where)
+    if modes is not None and modes < len(f0):
+        raise ValueError(f"[solve] modes must be at least the {len(f0)} modes given initial "
+                         f"conditions in [initial] (and at most {MAX_INTEGRATED_MODES}), got "
+                         f"{modes}")
     try:
         case = Case(system, schedule, f0, fdot0, duration)
         f0, fdot0 = case.initial_state(modes)
@@ -189,7 +202,8 @@ def case_from_mapping(data, where="case"):
 
 
 def read_case(path):
-    """(Case, Settings) from the TOML file ``path`` (see the module docstring)."""
+    """(Case, Settings) from the TOML file ``path`` (see the module docstring): returns the case,
+    in SI units, and how to solve it."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")

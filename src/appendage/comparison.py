@@ -71,6 +71,15 @@ WINDOWS = {"uniform": (0.0, 1.0), "exponential": (0.0, 1.0), "square": (0.0, 1.0
 the start; for the tether, the end of the retrieval, where the solutions part most."""
 
 
+def _snap(values, targets, tolerance):
+    """``values`` with each one within ``tolerance`` of a time of ``targets`` (sorted) replaced by
+    that time: merged grids then hold no times a rounding error apart."""
+    index = np.clip(np.searchsorted(targets, values), 1, len(targets) - 1)
+    left, right = targets[index - 1], targets[index]
+    nearest = np.where(np.abs(values - left) <= np.abs(values - right), left, right)
+    return np.where(np.abs(values - nearest) <= tolerance, nearest, values)
+
+
 def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, method="magnus",
             rtol=1e-10, library="scipy", progress=False):
     """Solve ``case`` every way the paper does, on the grids Figs. 2-5 are drawn on.
@@ -87,8 +96,11 @@ def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, meth
     """
     t_sampled = np.linspace(0.0, case.t_end, n_sampled)
     start, stop = window or WINDOWS.get(case.name, (0.0, case.t_end / 100))
-    window = np.linspace(*case.times([start, stop]), n_window)
-    t = np.union1d(np.union1d(np.linspace(0.0, case.t_end, n_dense), t_sampled), window)
+    tolerance = 1e-9 * case.t_end   # times closer than this are one time
+    window = _snap(np.linspace(*case.times([start, stop]), n_window), t_sampled, tolerance)
+    dense = _snap(np.linspace(0.0, case.t_end, n_dense), np.union1d(t_sampled, window),
+                  tolerance)
+    t = np.union1d(np.union1d(dense, t_sampled), window)
     exact = square_exact(case, t) if isinstance(case.schedule, SquareLinear) else None
     return Comparison(case=case, t=t, t_sampled=t_sampled, window=(start, stop),
                       numerical=integrate(case, t, method=method, rtol=rtol, progress=progress),

@@ -1,0 +1,655 @@
+"""``python -m appendage simulate``: a user's case file (appendage.casefile), the report it gives
+(appendage.report), the command line around them (exit codes, one-line errors, progress bars on a
+terminal only), and the figures drawn for any case, not only the paper's four."""
+
+import fcntl
+import math
+import os
+import pty
+import re
+import select
+import struct
+import subprocess
+import sys
+import termios
+
+import matplotlib
+import numpy as np
+import pytest
+from scipy.special import hankel1
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+
+from appendage.__main__ import main
+from appendage.casefile import case_from_mapping, read_case
+from appendage.cases import Case
+from appendage.comparison import compare
+from appendage.figures import case_figure, differences_figure, paper_figure, zoom_figure
+from appendage.report import simulate, summary, table, write
+from appendage.schedules import Exponential, SquareLinear, Uniform
+from appendage.systems import Beam, Tether
+
+CANTILEVER_ROOTS = (1.87510407, 4.69409113, 7.85475744)
+"""λ_1..3 of 1 + cosh λ cos λ = 0 (Eq. 6c), the standard cantilever roots."""
+
+TETHER = {"ms": 550.0, "rho": 8.3e-3, "Omega": 1.16e-3}
+"""Table 1's tether and Table 2's orbital rate."""
+
+
+def _toml(tables):
+    """A TOML text of {table: {key: value}} with str, bool, float and list values (no TOML
+    writer is needed for these)."""
+
+    def value(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return f'"{v}"'
+        if isinstance(v, (list, tuple)):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return repr(v)
+
+    return "".join(f"[{name}]\n" + "".join(f"{k} = {value(v)}\n" for k, v in body.items()) + "\n"
+                   for name, body in tables.items())
+
+
+def _soft_beam(**deployment):
+    """A short soft beam case: EI = 50 N m², m = 0.5 kg/m, 2 m to 6 m in 20 s."""
+    return {"beam": {"EI": 50.0, "m": 0.5},
+            "deployment": {"law": "uniform", "L0": 2.0, "duration": 20.0, "L_end": 6.0,
+                           **deployment},
+            "initial": {"deflection": 0.05},
+            "solve": {"points": 201}}
+
+
+def _beam_frequency(EI, m, L, i):
+    """f_i = sqrt(EI λ_i⁴ / (m L⁴)) / 2π, Hz (Eq. 8c)."""
+    return math.sqrt(EI * CANTILEVER_ROOTS[i] ** 4 / (m * L**4)) / (2 * math.pi)
+
+
+def _tether_frequency(ms, rho, Omega, L, i):
+    """f_i = sqrt(T (iπ)² / (ρ L²)) / 2π with T = 3 ms Ω² L, Hz (Eq. 36c, Eq. 40a)."""
+    return math.sqrt(3 * ms * Omega**2 * ((i + 1) * math.pi) ** 2 / (rho * L)) / (2 * math.pi)
+
+
+def _mode_rows(text):
+    """{mode: [f start, f end, ...]} from the table of a summary."""
+    rows = {}
+    for line in text.splitlines():
+        fields = line.split()
+        if fields and fields[0].isdigit() and len(fields) >= 3:
+            rows[int(fields[0])] = [float(x) for x in fields[1:] if x != "%"]
+    return rows
+
+
+def _law_ratio(text):
+    """The growth the summary says the paper's law gives ('the L^(...) law gives xR')."""
+    return float(re.search(r"law gives x([0-9.eE+-]+)", text).group(1))
+
+
+def _read_csv(path):
+    lines = path.read_text().splitlines()
+    return lines[0].split(","), np.loadtxt(path, delimiter=",", skiprows=1)
+
+
+# --- casefile ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("law, constant, hand", [
+    ("uniform", "V", lambda L0, L1, T: (L1 - L0) / T),
+    ("exponential", "rate_constant", lambda L0, L1, T: math.log(L1 / L0) / T),
+    ("square-linear", "c", lambda L0, L1, T: (L1**2 - L0**2) / T),
+])
+def test_L_end_gives_the_laws_constant_and_the_schedule_reaches_it(tmp_path, law, constant, hand):
+    """Reference: by hand, V = (L_end - L0)/T (Eq. 9), b = ln(L_end/L0)/T (Eq. 17),
+    c = (L_end² - L0²)/T (Eq. 23), so that L(T) = L_end."""
+    path = tmp_path / "deploy.toml"
+    path.write_text(_toml({"beam": {"EI": 500.0, "m": 0.5},
+                           "deployment": {"law": law, "L0": 2.0, "duration": 300.0,
+                                          "L_end": 30.0},
+                           "initial": {"deflection": 0.1}}), encoding="utf-8")
+    case, settings = read_case(path)
+    assert isinstance(case.system, Beam)
+    assert (case.system.EI, case.system.m, case.system.axial_inertia) == (500.0, 0.5, False)
+    assert getattr(case.schedule, constant) == pytest.approx(hand(2.0, 30.0, 300.0), rel=1e-14)
+    assert case.schedule.L0 == 2.0 and case.t_end == 300.0 and case.name == "custom"
+    assert float(case.schedule.length(300.0)) == pytest.approx(30.0, rel=1e-12)
+    assert (settings.method, settings.rtol, settings.points) == ("magnus", 1e-10, 20_001), \
+        "the defaults of the module docstring"
+
+
+@pytest.mark.parametrize("law, constant, value, cls, L_at_T", [
+    ("uniform", "V", 0.25, Uniform, 2.0 + 0.25 * 100.0),
+    ("exponential", "rate_constant", 7e-3, Exponential, 2.0 * math.exp(7e-3 * 100.0)),
+    ("square-linear", "c", 38.0, SquareLinear, math.sqrt(2.0**2 + 38.0 * 100.0)),
+])
+def test_the_laws_constant_given_directly(law, constant, value, cls, L_at_T):
+    """Reference: L(T) = L0 + V T (Eq. 9), L0 e^(bT) (Eq. 17), (L0² + cT)^(1/2) (Eq. 23)."""
+    data = {"beam": {"EI": 500.0, "m": 0.5},
+            "deployment": {"law": law, "L0": 2.0, "duration": 100.0, constant: value},
+            "initial": {"deflection": 0.1}}
+    case, _ = case_from_mapping(data)
+    assert type(case.schedule) is cls and getattr(case.schedule, constant) == value
+    assert float(case.schedule.length(100.0)) == pytest.approx(L_at_T, rel=1e-13)
+
+
+def test_a_tether_table_with_its_switches_and_a_midpoint_deflection():
+    """Reference: Eqs. 34a, 34b at ξ = 1/2: u(L/2) = Σ f_i √2 sin(iπ/2), so mode i's share s_i of
+    the deflection d is f_i = s_i d / (√2 sin(iπ/2)); e = 0, so ḟ_i = s_i · velocity; a
+    retrieval from L0 to L_end in T has rate constant ln(L_end/L0)/T < 0 (Eq. 37)."""
+    data = {"tether": {**TETHER, "tether_weight": True},
+            "deployment": {"law": "exponential", "L0": 20_000.0, "duration": 2000.0,
+                           "L_end": 10_000.0},
+            "initial": {"deflection": 6.0, "velocity": 0.3, "mix": [1.0, 0.0, 0.5]}}
+    case, _ = case_from_mapping(data)
+    system = case.system
+    assert isinstance(system, Tether)
+    assert (system.ms, system.rho, system.Omega) == (550.0, 8.3e-3, 1.16e-3)
+    assert system.tether_weight is True and system.axial_inertia is False
+    assert case.schedule.rate_constant == pytest.approx(math.log(0.5) / 2000.0, rel=1e-14)
+    share = np.array([1.0, 0.0, 0.5]) / 1.5
+    node = np.array([math.sqrt(2) * math.sin(i * math.pi / 2) for i in (1, 2, 3)])
+    expected_f0 = np.divide(share * 6.0, node, out=np.zeros(3), where=share != 0)
+    expected_fdot0 = np.divide(share * 0.3, node, out=np.zeros(3), where=share != 0)
+    np.testing.assert_allclose(case.f0, expected_f0, rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(case.fdot0, expected_fdot0, rtol=1e-13, atol=1e-15)
+
+
+def test_a_beam_tip_deflection_and_velocity_become_modal_coordinates(mp_cantilever):
+    """Reference: Eq. 5a at the tip, u(L) = L^(-1/2) Σ f_i φ̂_i(1), φ̂_i(1) from the textbook
+    Eq. 6a in mpmath (conftest); its time derivative gives
+    ḟ_i = s_i v L^(1/2) / φ̂_i(1) + (1/2)(L̇/L) f_i for mode i's share s_i of the tip velocity v."""
+    data = {"beam": {"EI": 500.0, "m": 0.5},
+            "deployment": {"law": "uniform", "L0": 2.0, "duration": 300.0, "V": 0.1},
+            "initial": {"deflection": 0.1, "velocity": 0.02, "mix": [3.0, 1.0]}}
+    case, _ = case_from_mapping(data)
+    share = np.array([0.75, 0.25])
+    tip = np.array([float(mp_cantilever(i, 1)) for i in (1, 2)])
+    f0 = share * 0.1 * math.sqrt(2.0) / tip
+    fdot0 = share * 0.02 * math.sqrt(2.0) / tip + 0.5 * (0.1 / 2.0) * f0
+    np.testing.assert_allclose(case.f0, f0, rtol=1e-12)
+    np.testing.assert_allclose(case.fdot0, fdot0, rtol=1e-12)
+
+
+def test_f0_and_fdot0_given_directly_and_solve_modes_pads_with_zeros():
+    """Reference: the file's own f0, fdot0 and [solve] values; modes = 4 adds zero initial
+    conditions for modes 3 and 4 (the module docstring)."""
+    data = {"beam": {"EI": 500.0, "m": 0.5, "axial_inertia": True},
+            "deployment": {"law": "uniform", "L0": 2.0, "duration": 300.0, "L_end": 30.0},
+            "initial": {"f0": [0.2, -0.03], "fdot0": [0.01, 0.002]},
+            "solve": {"modes": 4, "method": "DOP853", "rtol": 1e-8, "points": 11}}
+    case, settings = case_from_mapping(data)
+    assert case.system.axial_inertia is True
+    np.testing.assert_array_equal(case.f0, [0.2, -0.03, 0.0, 0.0])
+    np.testing.assert_array_equal(case.fdot0, [0.01, 0.002, 0.0, 0.0])
+    assert (settings.method, settings.rtol, settings.points) == ("DOP853", 1e-8, 11)
+
+
+def _mutated(change):
+    data = _soft_beam()
+    change(data)
+    return data
+
+
+_MAPPING_ERRORS = {
+    "unknown table": (lambda d: d.update(extra={"a": 1.0}), ["[extra]"]),
+    "unknown key EI_": (lambda d: d["beam"].update(EI_=1.0), ["[beam]", "'EI_'"]),
+    "unknown key lenght": (lambda d: d["deployment"].update(lenght=3.0),
+                           ["[deployment]", "'lenght'"]),
+    "missing key m": (lambda d: d["beam"].pop("m"), ["[beam]", "'m'"]),
+    "missing key duration": (lambda d: d["deployment"].pop("duration"), ["'duration'"]),
+    "both beam and tether": (lambda d: d.update(tether=dict(TETHER)), ["[beam]", "[tether]"]),
+    "both L_end and V": (lambda d: d["deployment"].update(V=0.2), ["L_end", "V"]),
+    "bad law": (lambda d: d["deployment"].update(law="linear"), ["law", "'linear'"]),
+    "L_end == L0": (lambda d: d["deployment"].update(L_end=2.0), ["L_end", "L0"]),
+    "negative EI": (lambda d: d["beam"].update(EI=-1.0), ["[beam]", "EI", "-1"]),
+    "mix and f0": (lambda d: d["initial"].update(mix=[1.0], f0=[0.1], fdot0=[0.0]),
+                   ["deflection", "f0"]),
+    "modes < len(mix)": (lambda d: (d["initial"].update(mix=[1.0, 0.5, 0.2]),
+                                    d["solve"].update(modes=2)), ["modes", "got 2"]),
+    "points = 1": (lambda d: d["solve"].update(points=1), ["[solve] points", "got 1"]),
+    "unknown method": (lambda d: d["solve"].update(method="euler"), ["method", "'euler'"]),
+    "rtol out of range": (lambda d: d["solve"].update(rtol=1e-20), ["[solve] rtol", "magnus"]),
+}
+
+
+@pytest.mark.parametrize("name", list(_MAPPING_ERRORS))
+def test_each_bad_case_is_a_value_error_naming_its_key(name):
+    """Reference: the module docstring of appendage.casefile (its tables, keys and ranges); each
+    mutation of a valid case breaks exactly one of them."""
+    change, words = _MAPPING_ERRORS[name]
+    case_from_mapping(_soft_beam())  # valid before the change
+    with pytest.raises(ValueError) as error:
+        case_from_mapping(_mutated(change), where="my.toml")
+    for word in words:
+        assert word in str(error.value), f"{word!r} not in {error.value}"
+
+
+def test_modes_below_the_mix_names_the_solve_modes_key():
+    """Reference: the module docstring: a value out of range is a ValueError naming its key."""
+    data = _mutated(lambda d: (d["initial"].update(mix=[1.0, 0.5, 0.2]),
+                               d["solve"].update(modes=2)))
+    with pytest.raises(ValueError, match=re.escape("[solve] modes")):
+        case_from_mapping(data)
+
+
+def test_a_law_that_is_not_a_string_is_a_value_error():
+    """Reference: the module docstring: a value out of range is a ValueError naming its key."""
+    with pytest.raises(ValueError, match="law"):
+        case_from_mapping(_mutated(lambda d: d["deployment"].update(law=["uniform"])))
+
+
+def test_a_missing_initial_key_is_named_once():
+    """Reference: the message format of every other table, '[table]: missing key ...'."""
+    with pytest.raises(ValueError) as error:
+        case_from_mapping(_mutated(lambda d: d.update(initial={"velocity": 0.0})))
+    assert "'deflection'" in str(error.value)
+    assert "[initial]: [initial]" not in str(error.value)
+
+
+def test_file_errors_are_value_errors_naming_the_file(tmp_path):
+    """Reference: read_case's contract: a missing, non-UTF-8 or non-TOML file is a ValueError
+    naming the file (TOML syntax: a key without a value is invalid)."""
+    missing = tmp_path / "absent.toml"
+    with pytest.raises(ValueError, match="cannot read the case file .*absent.toml"):
+        read_case(missing)
+    binary = tmp_path / "latin1.toml"
+    binary.write_bytes(b"[beam]\nEI = 500.0 # \xe9\xff\n")
+    with pytest.raises(ValueError, match="latin1.toml.*UTF-8"):
+        read_case(binary)
+    broken = tmp_path / "broken.toml"
+    broken.write_text("[beam]\nEI = \nm = 0.5\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="broken.toml: not valid TOML"):
+        read_case(broken)
+
+
+# --- report -----------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def soft_beam_report():
+    """The soft beam with three modes started, 201 output times."""
+    data = _soft_beam()
+    data["initial"]["mix"] = [1.0, 0.5, 0.25]
+    case, s = case_from_mapping(data)
+    return simulate(case, s.method, s.rtol, s.points)
+
+
+def test_the_csv_of_a_soft_beam(soft_beam_report, tmp_path):
+    """Reference: L(t) = L0 + V t with V = (6 - 2)/20 m/s (Eq. 9); at t = 0 every solution has
+    the file's tip deflection 0.05 m (the closed forms are fitted to the initial conditions);
+    the output times include 201 evenly spaced over [0, 20] s ([solve] points)."""
+    paths = write(soft_beam_report, tmp_path, "soft", formats=("png",))
+    assert [p.name for p in paths] == ["soft.csv", "soft.png", "soft-summary.txt"]
+    header, values = _read_csv(tmp_path / "soft.csv")
+    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
+    t = values[:, 0]
+    assert t[0] == 0.0 and t[-1] == 20.0 and np.all(np.diff(t) >= 0)
+    assert np.isin(np.round(np.linspace(0.0, 20.0, 201), 9), np.round(t, 9)).all()
+    np.testing.assert_allclose(values[:, 1], 2.0 + 0.2 * t, rtol=1e-9)
+    np.testing.assert_allclose(values[0, 2:], 0.05, rtol=1e-9)
+    assert np.abs(values[:, 2]).max() > 0.05, "the deflection moves"
+    assert (tmp_path / "soft-summary.txt").read_text(encoding="utf-8") == \
+        summary(soft_beam_report)
+
+
+def test_the_csv_times_are_strictly_increasing(soft_beam_report, tmp_path):
+    """Reference: a time series has one row per time ([solve] points: evenly spaced times)."""
+    write(soft_beam_report, tmp_path, "soft", formats=("png",))
+    _, values = _read_csv(tmp_path / "soft.csv")
+    assert np.all(np.diff(values[:, 0]) > 0)
+
+
+def test_the_summary_of_a_soft_beam_gives_frequencies_and_the_growth_law(soft_beam_report):
+    """Reference: f_i = sqrt(EI λ_i⁴/(m L⁴))/2π (Eq. 8c) with the standard cantilever roots, at
+    L = 2 m and 6 m; the L^(1/2) law's growth (6/2)^(1/2)."""
+    text = summary(soft_beam_report)
+    rows = _mode_rows(text)
+    assert sorted(rows) == [1, 2, 3]
+    for i in range(3):
+        assert rows[i + 1][0] == pytest.approx(_beam_frequency(50.0, 0.5, 2.0, i), rel=1e-4)
+        assert rows[i + 1][1] == pytest.approx(_beam_frequency(50.0, 0.5, 6.0, i), rel=1e-4)
+    assert _law_ratio(text) == pytest.approx(math.sqrt(3.0), rel=1e-3)
+    assert "initial tip deflection 0.05 m" in text
+    assert "uniform, V = 0.2 m/s: L = 2 m to 6 m in 20 s" in text
+
+
+def test_the_summary_of_a_tether_gives_frequencies_and_the_quarter_law(tmp_path):
+    """Reference: f_i = sqrt(3 ms Ω² (iπ)²/(ρ L))/2π (Eq. 36c with T = 3 ms Ω² L) at 20 km and
+    10 km; the L^(-1/4) law's growth (10/20)^(-1/4) (Eq. 42); L(t) = L0 (L_end/L0)^(t/T)."""
+    data = {"tether": dict(TETHER),
+            "deployment": {"law": "exponential", "L0": 20_000.0, "duration": 2000.0,
+                           "L_end": 10_000.0},
+            "initial": {"deflection": 10.0, "mix": [1.0, 0.0, 0.2]}, "solve": {"points": 201}}
+    case, s = case_from_mapping(data)
+    report = simulate(case, s.method, s.rtol, s.points)
+    text = summary(report)
+    rows = _mode_rows(text)
+    for i in range(3):
+        assert rows[i + 1][0] == pytest.approx(_tether_frequency(**TETHER, L=2e4, i=i), rel=1e-4)
+        assert rows[i + 1][1] == pytest.approx(_tether_frequency(**TETHER, L=1e4, i=i), rel=1e-4)
+    assert _law_ratio(text) == pytest.approx(0.5**-0.25, rel=1e-3)
+    assert "L^(-1/4) law" in text and "initial midpoint deflection 10 m" in text
+    header, values = table(report)
+    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
+    np.testing.assert_allclose(values[:, 1], 2e4 * 0.5 ** (values[:, 0] / 2000.0), rtol=1e-12)
+    np.testing.assert_allclose(values[0, 2:], 10.0, rtol=1e-12)
+
+
+def test_the_square_linear_case_says_it_has_no_bessel_form():
+    """Reference: the paper's Eq. 31 solves the uncoupled square-linear Eq. 30 exactly, with no
+    Bessel functions; L(t) = (L0² + c t)^(1/2) (Eq. 23) with c = (6² - 2²)/20 m²/s."""
+    case, s = case_from_mapping(_soft_beam(law="square-linear"))
+    report = simulate(case, s.method, s.rtol, s.points)
+    text = summary(report)
+    assert "the square-linear law has no Bessel form" in text
+    assert "no closed form" not in text
+    header, values = table(report)
+    assert header == ["t_s", "L_m", "numerical_m", "asymptotic_m"]
+    np.testing.assert_allclose(values[:, 1], np.sqrt(4.0 + 1.6 * values[:, 0]), rtol=1e-12)
+    assert _mode_rows(text)[1][0] == pytest.approx(_beam_frequency(50.0, 0.5, 2.0, 0), rel=1e-4)
+
+
+@pytest.mark.parametrize("tether, law", [
+    ({**TETHER, "tether_weight": True}, "exponential"),
+    (dict(TETHER), "uniform"),
+], ids=["tether_weight", "uniform tether"])
+def test_a_case_without_closed_form_still_runs(tmp_path, tether, law):
+    """Reference: the paper gives closed forms only for the uniform and exponential beams, the
+    square-linear beam and the exponential tether with uniform tension (Eqs. 16, 22, 31, 42);
+    L(t) by hand: L0 (L_end/L0)^(t/T) (Eq. 37) or L0 + V t (Eq. 9)."""
+    path = tmp_path / "tether.toml"
+    path.write_text(_toml({"tether": tether,
+                           "deployment": {"law": law, "L0": 20_000.0, "duration": 2000.0,
+                                          "L_end": 10_000.0},
+                           "initial": {"deflection": 10.0}, "solve": {"points": 101}}),
+                    encoding="utf-8")
+    case, s = read_case(path)
+    report = simulate(case, s.method, s.rtol, s.points)
+    assert report.comparison is None
+    write(report, tmp_path, "tether", formats=("png",))
+    header, values = _read_csv(tmp_path / "tether.csv")
+    assert header == ["t_s", "L_m", "numerical_m"]
+    t = values[:, 0]
+    np.testing.assert_allclose(t, np.linspace(0.0, 2000.0, 101), rtol=1e-9)
+    L = 2e4 * 0.5 ** (t / 2000.0) if law == "exponential" else 2e4 - 5.0 * t
+    np.testing.assert_allclose(values[:, 1], L, rtol=1e-9)
+    assert values[0, 2] == pytest.approx(10.0, rel=1e-9)
+    text = (tmp_path / "tether-summary.txt").read_text(encoding="utf-8")
+    assert "no closed form" in text
+    assert _law_ratio(text) == pytest.approx(0.5**-0.25, rel=1e-3)
+
+
+# --- the worked example and the paper's exponential case ---------------------------------------
+
+
+WORKED = {"beam": {"EI": 500.0, "m": 0.5},
+          "deployment": {"law": "uniform", "L0": 2.0, "duration": 300.0, "L_end": 30.0},
+          "initial": {"deflection": 0.1}}
+"""The issue's worked example: 0.1 m of tip deflection in mode 1, 2 m to 30 m in 300 s."""
+
+
+def _command(*args):
+    return [sys.executable, "-m", "appendage", *map(str, args)]
+
+
+def test_the_worked_example_from_the_command_line(tmp_path):
+    """Reference: the paper's L^(1/2) law, the closed form Eq. 16b (f ∝ L cos(...), so
+    u = L^(-1/2) f ∝ L^(1/2)); f_1 = sqrt(EI λ_1⁴/(m L⁴))/2π (Eq. 8c) at 2 m and 30 m. Run with
+    stderr a pipe, so no progress bar may be drawn."""
+    case_file = tmp_path / "worked.toml"
+    case_file.write_text(_toml(WORKED), encoding="utf-8")
+    out = tmp_path / "results"
+    run = subprocess.run(_command("simulate", case_file, "--out", out), capture_output=True,
+                         text=True, timeout=120, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == "", "no progress bar (nor anything else) on a pipe"
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["worked-summary.txt", "worked.csv", "worked.pdf", "worked.png",
+                     "worked.svg"]
+    assert (out / "worked.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (out / "worked.pdf").read_bytes()[:5] == b"%PDF-"
+    assert "<svg" in (out / "worked.svg").read_text(encoding="utf-8")
+    text = (out / "worked-summary.txt").read_text(encoding="utf-8")
+    assert run.stdout.startswith(text), "the summary is printed"
+    assert "wrote " in run.stdout.splitlines()[-1]
+    assert "the asymptotic form holds for every started mode" in text
+    exponent = float(re.search(r"fitted exponent of that amplitude against L: (-?[0-9.]+)",
+                               text).group(1))
+    assert abs(exponent - 0.5) < 0.01
+    assert _law_ratio(text) == pytest.approx(math.sqrt(15.0), rel=1e-3)
+    rows = _mode_rows(text)
+    assert list(rows) == [1]
+    assert rows[1][0] == pytest.approx(_beam_frequency(500.0, 0.5, 2.0, 0), rel=1e-4)
+    assert rows[1][1] == pytest.approx(_beam_frequency(500.0, 0.5, 30.0, 0), rel=1e-4)
+    header, values = _read_csv(out / "worked.csv")
+    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
+    np.testing.assert_allclose(values[:, 1], 2.0 + 28.0 / 300.0 * values[:, 0], rtol=1e-9)
+    assert values[0, 2] == pytest.approx(0.1, rel=1e-9)
+
+
+def test_the_paper_exponential_case_flags_mode_3(tmp_path, capsys):
+    """Reference: the Bessel argument of Eq. 21, z_i = ω_i/(2b) with ω_i = λ_i² (EI/m)^(1/2)/L²
+    (Table 1's beam, b = 7.29e-3 1/s, L(592 s) = 2 e^(592 b) m), and the error of the leading
+    Hankel term (DLMF 10.17.5) by scipy.special.hankel1 at the printed orders: only mode 3 errs
+    by more than the 10 % threshold at its smallest argument."""
+    assert main(["simulate", "--paper", "exponential", "--out", str(tmp_path)]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith((tmp_path / "paper-exponential-summary.txt").read_text("utf-8"))
+    rows = _mode_rows(text)
+    b, L_end = 7.29e-3, 2.0 * math.exp(7.29e-3 * 592.0)
+    for i in range(3):
+        nu, z_start, z_end, z_min = rows[i + 1][2:6]
+        omega_end = CANTILEVER_ROOTS[i] ** 2 * math.sqrt(3798.0 / 0.599) / L_end**2
+        assert z_end == pytest.approx(omega_end / (2 * b), rel=1e-3)
+        assert z_min == z_end, "z falls as the beam grows"
+        exact = hankel1(nu, z_min)
+        leading = math.sqrt(2 / (math.pi * z_min)) * np.exp(1j * (z_min - nu * math.pi / 2
+                                                                  - math.pi / 4))
+        assert (abs(exact - leading) / abs(exact) > 0.10) == (i == 2), f"mode {i + 1}"
+    assert "the asymptotic form does NOT hold for mode(s) 3:" in text
+    lines = text.splitlines()
+    starts = [k for k, line in enumerate(lines)
+              if line.startswith("warning (AsymptoticValidityWarning):")]
+    assert len(starts) == 1
+    block = [lines[starts[0]]]
+    for line in lines[starts[0] + 1:]:
+        if not line.startswith("  "):
+            break
+        block.append(line)
+    warning = " ".join(line.strip() for line in block)
+    assert "mode 3 (order nu = " in warning
+    assert "mode 1 (order" not in warning and "mode 2 (order" not in warning
+
+
+# --- command-line errors ----------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def error_runs(tmp_path_factory):
+    """Three failing runs as real processes, started together: a missing file, a bad value and an
+    unknown --paper name."""
+    folder = tmp_path_factory.mktemp("errors")
+    bad = folder / "bad.toml"
+    bad.write_text(_toml({**WORKED, "beam": {"EI": -1.0, "m": 0.5}}), encoding="utf-8")
+    argvs = {"missing file": ("simulate", folder / "absent.toml", "--out", folder),
+             "bad value": ("simulate", bad, "--out", folder),
+             "unknown paper": ("simulate", "--paper", "cubic", "--out", folder)}
+    processes = {name: subprocess.Popen(_command(*argv), stdout=subprocess.PIPE,
+                                        stderr=subprocess.PIPE, text=True, cwd=folder)
+                 for name, argv in argvs.items()}
+    results = {}
+    for name, process in processes.items():
+        stdout, stderr = process.communicate(timeout=120)
+        results[name] = stdout, stderr, process.returncode
+    return results
+
+
+@pytest.mark.parametrize("name, words", [
+    ("missing file", ["cannot read the case file", "absent.toml"]),
+    ("bad value", ["EI", "-1"]),
+    ("unknown paper", ["--paper", "'cubic'"]),
+])
+def test_a_failing_process_exits_2_with_one_line_on_stderr(error_runs, name, words):
+    """Reference: the command line's contract (appendage.__main__): errors are one line on stderr
+    with exit code 2, no traceback."""
+    stdout, stderr, code = error_runs[name]
+    assert code == 2
+    assert stdout == ""
+    assert len(stderr.splitlines()) == 1 and stderr.endswith("\n"), stderr
+    assert "Traceback" not in stderr
+    assert stderr.startswith("python -m appendage: error: ")
+    for word in words:
+        assert word in stderr
+
+
+def _in_process_error(argv, capsys):
+    """(exit code, stderr) of main(argv), argparse's SystemExit included."""
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exit_:
+        code = exit_.code
+    return code, capsys.readouterr().err
+
+
+def test_in_process_errors_are_one_line_with_exit_code_2(tmp_path, capsys):
+    """Reference: the command line's contract (appendage.__main__): errors are one line on stderr
+    with exit code 2, no traceback; argparse's among them."""
+    good = tmp_path / "good.toml"
+    good.write_text(_toml(WORKED), encoding="utf-8")
+    broken = tmp_path / "broken.toml"
+    broken.write_text("[beam\nEI = 500.0\n", encoding="utf-8")
+    negative = tmp_path / "negative.toml"
+    negative.write_text(_toml({**WORKED, "beam": {"EI": -1.0, "m": 0.5}}), encoding="utf-8")
+    typo = tmp_path / "typo.toml"
+    typo.write_text(_toml({**WORKED, "beam": {"EI": 500.0, "m": 0.5, "EI_": 1.0}}),
+                    encoding="utf-8")
+    a_file = tmp_path / "a-file"
+    a_file.write_text("")
+    out = tmp_path / "out"
+    cases = [
+        (["simulate"], ["case", "--paper"]),
+        (["simulate", tmp_path / "absent.toml", "--out", out], ["absent.toml"]),
+        (["simulate", broken, "--out", out], ["broken.toml", "not valid TOML"]),
+        (["simulate", negative, "--out", out], ["EI", "-1"]),
+        (["simulate", typo, "--out", out], ["'EI_'"]),
+        (["simulate", good, "--out", a_file / "sub"], ["cannot create the output directory"]),
+        (["simulate", "--paper", "cubic"], ["'cubic'"]),
+        (["figures"], ["--out"]),
+    ]
+    for argv, words in cases:
+        code, err = _in_process_error(argv, capsys)
+        assert code == 2, argv
+        assert len(err.splitlines()) == 1 and "Traceback" not in err, (argv, err)
+        assert err.startswith("python -m appendage: error: "), err
+        for word in words:
+            assert word in err, (argv, err)
+    assert not out.exists() or not any(out.iterdir()), "nothing is written by a failed run"
+
+
+# --- progress bars ----------------------------------------------------------------------------
+
+
+def _run_on_terminal(argv, cwd):
+    """Run ``argv`` with stderr a pseudo-terminal (stdout a pipe): (stderr text, stdout, code)."""
+    master, slave = pty.openpty()
+    # a fresh pseudo-terminal has 0 columns, where tqdm drops the bar: give it a real size
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
+    try:
+        process = subprocess.Popen(argv, cwd=cwd, stdin=subprocess.DEVNULL,
+                                   stdout=subprocess.PIPE, stderr=slave)
+    finally:
+        os.close(slave)
+    chunks = []
+    try:
+        while True:
+            ready, _, _ = select.select([master], [], [], 120)
+            if not ready:
+                break
+            try:
+                data = os.read(master, 65536)
+            except OSError:  # EIO: the process closed its end
+                break
+            if not data:
+                break
+            chunks.append(data)
+        stdout = process.stdout.read()
+        process.wait(timeout=120)
+    finally:
+        os.close(master)
+        process.stdout.close()
+    return b"".join(chunks).decode("utf-8", "replace"), stdout.decode(), process.returncode
+
+
+def test_a_progress_bar_is_drawn_on_a_terminal(tmp_path):
+    """Reference: tqdm draws on a terminal (disable=None); the bar's format is
+    'DESCRIPTION: PP%|...|' (appendage.progress). The pipe case is in the worked example."""
+    case_file = tmp_path / "short.toml"
+    case_file.write_text(_toml({**WORKED, "solve": {"points": 2001}}), encoding="utf-8")
+    terminal, stdout, code = _run_on_terminal(
+        _command("simulate", case_file, "--out", tmp_path / "out"), tmp_path)
+    assert code == 0, terminal
+    assert "integrating (magnus, n = 1)" in terminal
+    assert "%|" in terminal
+    assert "Traceback" not in terminal
+    assert "the asymptotic form holds" in stdout, "the summary goes to stdout, not the terminal"
+
+
+# --- figures of any case ----------------------------------------------------------------------
+
+
+def _custom_cases():
+    beam = Beam(EI=50.0, m=0.5)
+    f0 = np.array([0.05, 0.01])
+    return {
+        ("7", "16b"): Case(beam, Uniform(2.0, 0.2), f0, 0.1 * f0, 20.0),
+        ("7", "22b"): Case(beam, Exponential(2.0, 0.05), f0, 0.05 * f0, 20.0),
+        ("7", "32"): Case(beam, SquareLinear(2.0, 1.6), f0, 0.2 * f0, 20.0),
+        ("35", "43"): Case(Tether(**TETHER), Exponential(10_000.0, -2e-4), np.array([5.0, 0.0]),
+                           np.array([5e-4, 0.0]), 1000.0),
+    }
+
+
+@pytest.fixture(scope="module")
+def custom_comparisons():
+    return {eqs: compare(case, n_dense=1001, n_sampled=41, n_window=41)
+            for eqs, case in _custom_cases().items()}
+
+
+def _legend_texts(fig):
+    texts = [t.get_text() for legend in fig.legends for t in legend.get_texts()]
+    for ax in fig.axes:
+        if ax.get_legend() is not None:
+            texts += [t.get_text() for t in ax.get_legend().get_texts()]
+    return texts
+
+
+@pytest.mark.parametrize("eqs", list(_custom_cases()), ids=lambda e: f"Eq. {e[1]}")
+def test_figures_of_a_custom_case_name_its_equations(custom_comparisons, eqs):
+    """Reference: the paper's equations of each (system, law): the coupled Eq. 7 (beam) or 35
+    (tether); the approximate deflection Eq. 16b (uniform beam), 22b (exponential beam), 32
+    (square-linear beam), 43 (exponential tether). A custom case is none of the paper's figures."""
+    comparison = custom_comparisons[eqs]
+    coupled, approximate = eqs
+    assert comparison.case.name == "custom"
+    numerical = f"numerical solution of the coupled Eq. {coupled} (n = 2)"
+    figures = {"paper": paper_figure(comparison),
+               "zoom": zoom_figure(comparison, [comparison.window, (0.0, comparison.case.t_end)]),
+               "case": case_figure(comparison)}
+    try:
+        for kind, fig in figures.items():
+            texts = _legend_texts(fig)
+            assert f"approximate solution, Eq. {approximate}" in texts, (kind, texts)
+            assert numerical in texts, (kind, texts)
+        assert "The paper's Fig." not in figures["paper"].get_suptitle()
+        differences = differences_figure(comparison)
+        figures["differences"] = differences
+        assert any(line.get_label().startswith(("approx", "exact"))
+                   for line in differences.axes[0].get_lines())
+        for fig in figures.values():
+            fig.canvas.draw()
+    finally:
+        for fig in figures.values():
+            plt.close(fig)
