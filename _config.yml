@@ -39,6 +39,7 @@ launch_buttons:
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline
+    - sphinx.ext.autodoc         # book/api.md: the API reference, from the package's docstrings
   local_extensions:
     unique_scripts: book/_ext
     paper_numbers: book/_ext     # no Sphinx figure numbers: the book's numbers are the paper's
@@ -57,3 +58,15 @@ sphinx:
     html_static_path: ["book/_static"]
     html_css_files: ["appendage.css"]
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # book/api.md: members in the order of the source; no type hints (the signatures have none,
+    # and a dataclass's field annotations such as `np.ndarray` would be unresolvable references
+    # under -n). No autodoc_default_options: autodoc's defaults are already no members and no
+    # undocumented members, and a `false` there would override each directive's `:members:`
+    # (and turn `undoc-members` on: Sphinx 7.4 reads any value of a flag option as set).
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    # The API page is the package's index: no general index and no module index pages, which
+    # autodoc would fill (their tables sit bare in the article, which the browser check's overflow
+    # rule measures, and the module index's toggles are 11 px images).
+    html_use_index: false
+    html_domain_indices: false

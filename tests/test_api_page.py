@@ -24,9 +24,9 @@ PUBLIC = [name for name in appendage.__all__ if name != "__version__"]
 
 # What a docstring must contain to say what it returns: the word, or a unit of the result.
 RETURNS = re.compile(
-    r"\breturns?\b|\bdimensionless\b|\bTrue if\b"
+    r"\breturns?\b|\bdimensionless\b|\bTrue if\b|\bthe number of\b"
     r"|m\^\(3/2\)|rad/s|\brad\b|\bm/s|\b1/s|m²/s|m⁴/s²|\bN m²|\bkg\b"
-    r"|\((?:m|s|N)[),]|\bin (?:m|s|N|metres|seconds)\b|, (?:m|s)\.|\b(?:m|s), ",
+    r"|\((?:m|s|N)[),;]|\bin (?:m|s|N|metres|seconds)\b|, (?:m|s)\.|\b(?:m|s), ",
     re.IGNORECASE)
 
 
@@ -85,12 +85,14 @@ def _public_callables():
         yield name, obj
         if not inspect.isclass(obj) or issubclass(obj, BaseException):
             continue
-        for klass in obj.__mro__:
+        seen = set()
+        for klass in obj.__mro__:   # the subclass's own definition first, as getattr finds it
             if not klass.__module__.startswith("appendage"):
                 continue
             for member, value in vars(klass).items():
-                if member.startswith("_"):
+                if member.startswith("_") or member in seen:
                     continue
+                seen.add(member)
                 if isinstance(value, (staticmethod, classmethod)):
                     value = value.__func__
                 if inspect.isfunction(value) or isinstance(value, property):
@@ -115,5 +117,6 @@ def test_the_check_is_not_vacuous():
     assert RETURNS.search("u(ξL, t) (m) = Σ f_i φ_i")
     assert not RETURNS.search("Integrate the coupled Eq. 7 (beam) or Eq. 35 (tether).")
     assert not RETURNS.search("The paper's case ``name``: one of its four cases.")
+    assert not RETURNS.search("Apply ``STYLE`` to matplotlib, for a notebook's own figures.")
     names = [name for name, _ in _public_callables()]
     assert "integrate" in names and "Solution.of" in names and "Uniform.length" in names

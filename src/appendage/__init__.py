@@ -23,29 +23,44 @@ Cases and initial conditions
     Case                   system, schedule, modal initial conditions f0, fdot0, t_end (s)
     paper_case             the paper's case by name (Tables 1, 2)
     CASE_NAMES             "uniform", "exponential", "square", "tether"
+    modes_from_deflection  (f0, fdot0) from a tip (beam) or midpoint (tether) deflection in m
+    modes_from_shape       (f0, fdot0) from an initial shape u(y, 0) and velocity, in m, m/s
+    read_case              (Case, Settings) from a TOML case file (keys: appendage.casefile)
 
 Solving
     integrate              the coupled Eq. 7 / Eq. 35, numerically (solve_ivp or "magnus")
     square_exact           Eq. 29, the exact coupled solution of the square-linear case
     Solution               t (s), f, fdot, length (m), deflection (m) of a solved case
+    simulate               a case solved every way it can be, as a Report (the simulate command)
 
 Closed forms and their validity
     uncoupled              the paper's uncoupled Bessel (Eqs. 15, 21, 41) or asymptotic forms
     bessel_arguments       orders ν_i and arguments z_i(t) of those Bessel functions
+    large_argument_error   ε(ν, z), the relative error of the large-argument form
+    threshold_argument     z* below which that error exceeds a tolerance (10 %)
+    AsymptoticValidityWarning  uncoupled(form="asymptotic") ran below z* for some mode
 
-Submodules: envelopes (amplitude envelopes and fitted exponents), comparison and figures
-(Figs. 2-5); ``python -m appendage --help`` lists the command line. __version__ is the
-package's version.
+Envelopes and figures
+    compare                one case solved every way the paper does, on the grids of Figs. 2-5
+
+Submodules: envelopes (amplitude envelopes and fitted exponents), figures (Figs. 2-5 drawn from
+``compare``'s Comparison); ``python -m appendage --help`` lists the command line. __version__ is
+the package's version.
 """
 
 from importlib.metadata import PackageNotFoundError
 from importlib.metadata import version as _version
 
 from .analytical import bessel_arguments, uncoupled
+from .asymptotics import AsymptoticValidityWarning, large_argument_error, threshold_argument
+from .casefile import read_case
 from .cases import Case, Solution
+from .comparison import compare
+from .initial import modes_from_deflection, modes_from_shape
 from .matrices import beam_matrices, tether_matrices
 from .numerical import integrate, square_exact
 from .paper import CASE_NAMES, paper_case
+from .report import simulate
 from .schedules import Exponential, SquareLinear, Uniform
 from .shapes import cantilever_roots, cantilever_shape, string_shape
 from .systems import Beam, Tether
@@ -57,8 +72,10 @@ except PackageNotFoundError:  # imported from a source tree that was never insta
 
 __all__ = [
     "__version__",
-    "Beam", "CASE_NAMES", "Case", "Exponential", "Solution", "SquareLinear", "Tether", "Uniform",
-    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "integrate",
-    "paper_case",
-    "square_exact", "string_shape", "tether_matrices", "uncoupled",
+    "AsymptoticValidityWarning", "Beam", "CASE_NAMES", "Case", "Exponential", "Solution",
+    "SquareLinear", "Tether", "Uniform",
+    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "compare",
+    "integrate", "large_argument_error", "modes_from_deflection", "modes_from_shape",
+    "paper_case", "read_case", "simulate", "square_exact", "string_shape", "tether_matrices",
+    "threshold_argument", "uncoupled",
 ]

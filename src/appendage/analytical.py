@@ -33,9 +33,8 @@ E = ``beam_axial_matrix`` or the E of ``tether_tension_matrices``, E_ii = i²π�
   ms c² L, would slacken the tether.
 """
 
-from dataclasses import dataclass
-
 import warnings
+from dataclasses import dataclass
 
 import mpmath
 import numpy as np

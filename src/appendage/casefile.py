@@ -7,7 +7,7 @@ value out of range, is a ``ValueError`` naming it. The file, with units::
     m = 0.5                     # beam: EI (N m²), m (kg/m), axial_inertia (default false)
 
     [deployment]
-    law = "uniform"             # "uniform" (Eq. 9), "exponential" (Eqs. 17, 37), "square-linear" (23)
+    law = "uniform"             # "uniform" (Eq. 9), "exponential" (17, 37), "square-linear" (23)
     L0 = 2.0                    # initial length, m
     duration = 300.0            # s
     L_end = 30.0                # final length, m; or the law's own constant instead:

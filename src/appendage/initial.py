@@ -40,7 +40,7 @@ def _shape(system):
 def modes_from_deflection(system, schedule, deflection, velocity=0.0, mix=(1.0,)):
     """Modal initial conditions (f0, fdot0) that give the observed point (tip of a beam, middle of
     a tether) the deflection ``deflection`` (m) and the velocity ``velocity`` (m/s) at t = 0, mode
-    i contributing the share ``mix``[i-1] / sum(mix) of each (``mix`` sets n, at most 20).
+    i contributing the share ``mix[i-1] / sum(mix)`` of each (``mix`` sets n, at most 20).
 
     The velocity is the rate of change of ``Solution.deflection``: the tip's transverse velocity
     for a beam (see the module docstring). A tether's even modes have a node at the middle, so
@@ -89,8 +89,8 @@ def _callable(name, function, L):
 
 def modes_from_shape(system, schedule, shape, velocity=None, n=3):
     """Modal initial conditions (f0, fdot0) of ``n`` modes (at most 20) from an initial shape
-    u(y, 0) = ``shape``(y) (m; y in m from the root, 0 ≤ y ≤ L0) and the transverse velocity of
-    the material at y, ``velocity``(y) (m/s; None: at rest), both functions of y.
+    u(y, 0) = ``shape(y)`` (m; y in m from the root, 0 ≤ y ≤ L0) and the transverse velocity of
+    the material at y, ``velocity(y)`` (m/s; None: at rest), both functions of y.
 
     The shape functions are orthonormal on [0, 1] (Eqs. 6a, 34b), so f_i = L^(-e) ∫ u φ_i dξ and,
     from the convective velocity w of the module docstring,

@@ -54,6 +54,8 @@ def _tether():
 
 _CASES = {"uniform": _uniform, "exponential": _exponential, "square": _square, "tether": _tether}
 CASE_NAMES = tuple(_CASES)
+"""The names ``paper_case`` accepts (also ``appendage.CASE_NAMES``), in the order of the paper's
+Figs. 2-5."""
 
 
 def paper_case(name):

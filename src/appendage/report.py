@@ -152,8 +152,8 @@ def _validity(report, nu, z):
         smallest = np.where(started, z.min(axis=1), np.inf)
         i = int(np.argmin(smallest))
         k = int(np.argmin(z[i]))
-        lines.append(f"smallest Bessel argument of a started mode: z = {z[i, k]:.4g} (mode {i + 1}, "
-                     f"order nu = {nu[i]:.4g}, t = {report.t[k]:.4g} s), where the "
+        lines.append(f"smallest Bessel argument of a started mode: z = {z[i, k]:.4g} "
+                     f"(mode {i + 1}, order nu = {nu[i]:.4g}, t = {report.t[k]:.4g} s), where the "
                      f"large-argument form errs by "
                      f"{100 * float(large_argument_error(nu[i], z[i, k])):.3g} % of the envelope")
         errors = np.where(started, large_argument_error(nu, z.min(axis=1)), 0.0)

@@ -17,7 +17,7 @@ class Schedule:
     L0: float
 
     def zero_time(self):
-        """The first time t > 0 at which L(t) reaches zero, s (``inf`` if never)."""
+        """The first time t > 0 at which L(t) reaches zero (s; ``inf`` if never)."""
         return np.inf
 
     def check_positive(self, t_end):
