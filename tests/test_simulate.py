@@ -77,16 +77,24 @@ def _tether_frequency(ms, rho, Omega, L, i):
 def _mode_rows(text):
     """{mode: [f start, f end, ...]} from the table of a summary."""
     rows = {}
-    for line in text.splitlines():
+    lines = text.splitlines()
+    start = next(k for k, line in enumerate(lines) if line.startswith("mode  f start"))
+    for line in lines[start + 1:]:
         fields = line.split()
-        if fields and fields[0].isdigit() and len(fields) >= 3:
-            rows[int(fields[0])] = [float(x) for x in fields[1:] if x != "%"]
+        if not fields:
+            break
+        rows[int(fields[0])] = [float(x) for x in fields[1:] if x != "%"]
     return rows
+
+
+def _flat(text):
+    """The summary with its wrapped prose lines joined (one space between words)."""
+    return " ".join(text.split())
 
 
 def _law_ratio(text):
     """The growth the summary says the paper's law gives ('the L^(...) law gives xR')."""
-    return float(re.search(r"law gives x([0-9.eE+-]+)", text).group(1))
+    return float(re.search(r"law gives x([0-9.eE+-]+)", _flat(text)).group(1))
 
 
 def _read_csv(path):
@@ -312,8 +320,8 @@ def test_the_summary_of_a_soft_beam_gives_frequencies_and_the_growth_law(soft_be
         assert rows[i + 1][0] == pytest.approx(_beam_frequency(50.0, 0.5, 2.0, i), rel=1e-4)
         assert rows[i + 1][1] == pytest.approx(_beam_frequency(50.0, 0.5, 6.0, i), rel=1e-4)
     assert _law_ratio(text) == pytest.approx(math.sqrt(3.0), rel=1e-3)
-    assert "initial tip deflection 0.05 m" in text
-    assert "uniform, V = 0.2 m/s: L = 2 m to 6 m in 20 s" in text
+    assert "initial tip deflection 0.05 m" in _flat(text)
+    assert "uniform, V = 0.2 m/s: L = 2 m to 6 m in 20 s" in _flat(text)
 
 
 def test_the_summary_of_a_tether_gives_frequencies_and_the_quarter_law(tmp_path):
@@ -331,7 +339,7 @@ def test_the_summary_of_a_tether_gives_frequencies_and_the_quarter_law(tmp_path)
         assert rows[i + 1][0] == pytest.approx(_tether_frequency(**TETHER, L=2e4, i=i), rel=1e-4)
         assert rows[i + 1][1] == pytest.approx(_tether_frequency(**TETHER, L=1e4, i=i), rel=1e-4)
     assert _law_ratio(text) == pytest.approx(0.5**-0.25, rel=1e-3)
-    assert "L^(-1/4) law" in text and "initial midpoint deflection 10 m" in text
+    assert "L^(-1/4) law" in _flat(text) and "initial midpoint deflection 10 m" in _flat(text)
     header, values = table(report)
     assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
     np.testing.assert_allclose(values[:, 1], 2e4 * 0.5 ** (values[:, 0] / 2000.0), rtol=1e-12)
@@ -344,8 +352,8 @@ def test_the_square_linear_case_says_it_has_no_bessel_form():
     case, s = case_from_mapping(_soft_beam(law="square-linear"))
     report = simulate(case, s.method, s.rtol, s.points)
     text = summary(report)
-    assert "the square-linear law has no Bessel form" in text
-    assert "no closed form" not in text
+    assert "the square-linear law has no Bessel form" in _flat(text)
+    assert "no closed form" not in _flat(text)
     header, values = table(report)
     assert header == ["t_s", "L_m", "numerical_m", "asymptotic_m"]
     np.testing.assert_allclose(values[:, 1], np.sqrt(4.0 + 1.6 * values[:, 0]), rtol=1e-12)
@@ -378,7 +386,7 @@ def test_a_case_without_closed_form_still_runs(tmp_path, tether, law):
     np.testing.assert_allclose(values[:, 1], L, rtol=1e-9)
     assert values[0, 2] == pytest.approx(10.0, rel=1e-9)
     text = (tmp_path / "tether-summary.txt").read_text(encoding="utf-8")
-    assert "no closed form" in text
+    assert "no closed form" in _flat(text)
     assert _law_ratio(text) == pytest.approx(0.5**-0.25, rel=1e-3)
 
 
@@ -415,9 +423,9 @@ def test_the_worked_example_from_the_command_line(tmp_path):
     text = (out / "worked-summary.txt").read_text(encoding="utf-8")
     assert run.stdout.startswith(text), "the summary is printed"
     assert "wrote " in run.stdout.splitlines()[-1]
-    assert "the asymptotic form holds for every started mode" in text
+    assert "the asymptotic form holds for every started mode" in _flat(text)
     exponent = float(re.search(r"fitted exponent of that amplitude against L: (-?[0-9.]+)",
-                               text).group(1))
+                               _flat(text)).group(1))
     assert abs(exponent - 0.5) < 0.01
     assert _law_ratio(text) == pytest.approx(math.sqrt(15.0), rel=1e-3)
     rows = _mode_rows(text)
@@ -449,7 +457,7 @@ def test_the_paper_exponential_case_flags_mode_3(tmp_path, capsys):
         leading = math.sqrt(2 / (math.pi * z_min)) * np.exp(1j * (z_min - nu * math.pi / 2
                                                                   - math.pi / 4))
         assert (abs(exact - leading) / abs(exact) > 0.10) == (i == 2), f"mode {i + 1}"
-    assert "the asymptotic form does NOT hold for mode(s) 3:" in text
+    assert "the asymptotic form does NOT hold for mode(s) 3:" in _flat(text)
     lines = text.splitlines()
     starts = [k for k, line in enumerate(lines)
               if line.startswith("warning (AsymptoticValidityWarning):")]
@@ -594,7 +602,7 @@ def test_a_progress_bar_is_drawn_on_a_terminal(tmp_path):
     assert "integrating (magnus, n = 1)" in terminal
     assert "%|" in terminal
     assert "Traceback" not in terminal
-    assert "the asymptotic form holds" in stdout, "the summary goes to stdout, not the terminal"
+    assert "the asymptotic form holds" in _flat(stdout), "the summary goes to stdout"
 
 
 # --- figures of any case ----------------------------------------------------------------------

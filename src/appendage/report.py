@@ -115,7 +115,14 @@ def summary(report):
     lines += _growth(report)
     lines.append("")
     lines += _validity(report, nu, z)
-    return "\n".join(lines) + "\n"
+    return "\n".join(_wrap(line) for line in lines) + "\n"
+
+
+def _wrap(line, width=90):
+    """A prose line of the summary wrapped at ``width`` (table rows are left alone)."""
+    if len(line) <= width or line.startswith(" ") or line.startswith("mode "):
+        return line
+    return "\n".join(textwrap.wrap(line, width, subsequent_indent="  ", break_on_hyphens=False))
 
 
 def _growth(report):
@@ -166,9 +173,7 @@ def _validity(report, nu, z):
             lines.append(f"the asymptotic form holds for every started mode: its error stays "
                          f"at or below {100 * errors.max():.3g} % (threshold "
                          f"{100 * ASYMPTOTIC_TOLERANCE:g} %)")
-    for message in report.warnings:
-        lines += textwrap.wrap(f"warning (AsymptoticValidityWarning): {message}", 100,
-                               subsequent_indent="  ", break_on_hyphens=False)
+    lines += [f"warning (AsymptoticValidityWarning): {message}" for message in report.warnings]
     for key, error in report.comparison.errors().items():
         lines.append(f"max |{key}| over the run: {100 * error.max() / report.comparison.peak:.3g} "
                      f"% of the peak deflection")
