@@ -172,11 +172,18 @@ def test_first_time_above_finds_the_first_crossing_or_none():
 
 
 def test_the_figures_command_writes_every_format(tmp_path, capsys):
-    """python -m appendage figures: Figs. 2-5, each as PNG, SVG and PDF, one path a line."""
+    """python -m appendage figures: Figs. 2-5, each as PNG, SVG and PDF, one path a line; the
+    validity warnings of the asymptotic forms as one stderr line each, for Figs. 3 and 5 only
+    (reference: the case pages, where the exponential case's mode 3 and the tether's modes 1-3
+    fall below the argument at which the large-argument form errs by 10 %)."""
     from appendage.__main__ import main
 
     assert main(["figures", "--out", str(tmp_path)]) == 0
-    written = capsys.readouterr().out.split()
+    captured = capsys.readouterr()
+    written = captured.out.split()
     expected = [str(tmp_path / f"fig{k}.{s}") for k in (2, 3, 4, 5) for s in ("png", "svg", "pdf")]
     assert written == expected
+    notes = captured.err.splitlines()
+    assert [line.split(":")[2].strip() for line in notes] == ["Fig. 3", "Fig. 5"], notes
+    assert "mode 3" in notes[0] and "mode 1" not in notes[0] and "mode 1" in notes[1]
     assert all((tmp_path / p).stat().st_size > 10_000 for p in written)

@@ -62,15 +62,23 @@ def _parser():
 
 
 def _figures(args):
+    import warnings
+
     import matplotlib.pyplot as plt
 
+    from .asymptotics import AsymptoticValidityWarning
     from .comparison import compare
     from .figures import PAPER_FIGURE, paper_figure, save_figure
     from .paper import paper_case
     from .progress import items_bar
 
     for name, number in items_bar(True, list(PAPER_FIGURE.items()), "figures"):
-        fig = paper_figure(compare(paper_case(name), progress=True))
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", AsymptoticValidityWarning)
+            comparison = compare(paper_case(name), progress=True)
+        for warning in caught:
+            print(f"{PROG}: warning: Fig. {number}: {warning.message}", file=sys.stderr)
+        fig = paper_figure(comparison)
         for path in save_figure(fig, args.out / f"fig{number}"):
             print(path)
         plt.close(fig)
