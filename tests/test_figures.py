@@ -24,8 +24,10 @@ from appendage.figures import (
 
 @pytest.fixture(scope="module")
 def tether_comparison():
-    """The tether case on coarse grids: cheap, and every kind of solution is present."""
-    return compare(ap.paper_case("tether"), n_dense=501, n_sampled=21, n_window=21)
+    """The tether case on coarse grids: cheap, and every kind of solution is present. (Its
+    asymptotic form fails the validity check: test_asymptotics.py.)"""
+    with pytest.warns(ap.AsymptoticValidityWarning):
+        return compare(ap.paper_case("tether"), n_dense=501, n_sampled=21, n_window=21)
 
 
 @pytest.fixture(scope="module")

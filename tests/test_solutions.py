@@ -1,6 +1,8 @@
 """Solvers (integrate, square_exact, uncoupled) against each other and against an independent
 integration of the uncoupled ODE; the paper's cases and initial conditions."""
 
+import warnings
+
 import mpmath
 import numpy as np
 import pytest
@@ -132,7 +134,9 @@ ASYMPTOTIC = {"uniform": (10.0, 5.6e-4, 2.0e-2), "exponential": (10.0, 1.8e-6, 1
 def asymptotic_error(case, lo, hi):
     t = np.linspace(lo, hi, 201)
     bessel = ap.uncoupled(case, t, form="bessel").deflection
-    asymptotic = ap.uncoupled(case, t, form="asymptotic").deflection
+    with warnings.catch_warnings():  # the validity warning itself: test_asymptotics.py
+        warnings.simplefilter("ignore", ap.AsymptoticValidityWarning)
+        asymptotic = ap.uncoupled(case, t, form="asymptotic").deflection
     return relative_error(asymptotic, bessel)
 
 
