@@ -255,13 +255,17 @@ def diagonal_ode(case, t):
 
 # Closed forms with switches on, and the windows over which they are checked: the exponential beam
 # from L = 20 m, where z_i = β_ie τ_e falls from 48 to 0.6 (mode 1) in 300 s; the paper's square
-# case over 10 s; the paper's tether retrieval over the whole 5000 s.
+# case over 10 s; the paper's tether retrieval over the whole 5000 s; a tether with its weight
+# retrieved at c = 2.5e-3 1/s (c² > 6Ω² W_ii / (1 + 4h_i) for modes 1-3: real orders) for 500 s.
 SWITCHED_CLOSED_FORMS = {
     "exponential beam": (ap.Case(AXIAL_BEAM, ap.Exponential(20.0, 7.29e-3), [0.2, 0.03, 0.007],
                                  [0.0, 0.1, -0.05], 300.0), 300.0),
     "square beam": (switched(ap.paper_case("square"), AXIAL_BEAM), 10.0),
     "tether retrieval": (switched(ap.paper_case("tether"), SWITCHED_TETHERS["axial_inertia"]),
                          5000.0),
+    "fast tether retrieval with weight": (
+        ap.Case(SWITCHED_TETHERS["tether_weight"], ap.Exponential(20_000.0, -2.5e-3),
+                [50.0, 10.0, 2.0], [0.0625, 0.0125, -0.0025], 500.0), 500.0),
 }
 
 
@@ -269,15 +273,18 @@ SWITCHED_CLOSED_FORMS = {
 def test_switched_closed_forms_solve_the_switched_uncoupled_ode(name):
     """Reference: ``diagonal_ode`` (the diagonal of the switched Eq. 7 / 35), 41 times. The closed
     form with modified orders (exponential beam ν = (B_ii + E_ii)^½/2; square D_ii + E_ii/4;
-    tether h_i + E_ii and 3Ω² - c²) agrees to 1e-8 of each mode's peak (measured ≤ 1.2e-10); the
-    paper's closed form misses the switched ODE by 0.27, 0.13, 2.0 of the peak (tolerance 0.01)."""
+    tether h_i + E_ii and 3Ω² - c²; tether weight ν² - 6(Ω/c)² W_ii) agrees to 1e-8 of each
+    mode's peak (measured ≤ 1.2e-10); the paper's closed form misses the switched ODE by 0.27,
+    0.13, 2.0 and 0.62 of the peak (tolerance 0.01)."""
     case, stop = SWITCHED_CLOSED_FORMS[name]
     t = np.linspace(0.0, stop, 41)
     f, fdot = diagonal_ode(case, t)
     solution = ap.uncoupled(case, t)
     assert np.all(relative_error(solution.f, f) < 1e-8)
     assert np.all(relative_error(solution.fdot, fdot) < 1e-8)
-    paper = ap.uncoupled(switched(case, dataclasses.replace(case.system, axial_inertia=False)), t)
+    paper_model = dataclasses.replace(case.system, **{
+        name: False for name in ("axial_inertia", "tether_weight") if hasattr(case.system, name)})
+    paper = ap.uncoupled(switched(case, paper_model), t)
     assert relative_error(paper.f, f).max() > 1e-2
 
 

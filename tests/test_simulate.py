@@ -288,14 +288,13 @@ def soft_beam_report():
 def test_the_csv_of_a_soft_beam(soft_beam_report, tmp_path):
     """Reference: L(t) = L0 + V t with V = (6 - 2)/20 m/s (Eq. 9); at t = 0 every solution has
     the file's tip deflection 0.05 m (the closed forms are fitted to the initial conditions);
-    the output times include 201 evenly spaced over [0, 20] s ([solve] points)."""
+    the CSV's rows are the 201 times evenly spaced over [0, 20] s ([solve] points)."""
     paths = write(soft_beam_report, tmp_path, "soft", formats=("png",))
     assert [p.name for p in paths] == ["soft.csv", "soft.png", "soft-summary.txt"]
     header, values = _read_csv(tmp_path / "soft.csv")
     assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
     t = values[:, 0]
-    assert t[0] == 0.0 and t[-1] == 20.0 and np.all(np.diff(t) >= 0)
-    assert np.isin(np.round(np.linspace(0.0, 20.0, 201), 9), np.round(t, 9)).all()
+    np.testing.assert_allclose(t, np.linspace(0.0, 20.0, 201), rtol=0, atol=1e-8)
     np.testing.assert_allclose(values[:, 1], 2.0 + 0.2 * t, rtol=1e-9)
     np.testing.assert_allclose(values[0, 2:], 0.05, rtol=1e-9)
     assert np.abs(values[:, 2]).max() > 0.05, "the deflection moves"
@@ -353,10 +352,15 @@ def test_the_square_linear_case_says_it_has_no_bessel_form():
     report = simulate(case, s.method, s.rtol, s.points)
     text = summary(report)
     assert "the square-linear law has no Bessel form" in _flat(text)
-    assert "no closed form" not in _flat(text)
+    assert "closed forms do not apply" not in _flat(text)
     header, values = table(report)
-    assert header == ["t_s", "L_m", "numerical_m", "asymptotic_m"]
+    assert header == ["t_s", "L_m", "numerical_m", "exact_eq29_m", "uncoupled_eq31_m"]
     np.testing.assert_allclose(values[:, 1], np.sqrt(4.0 + 1.6 * values[:, 0]), rtol=1e-12)
+    # the Magnus integration and the exact coupled solution (Eq. 29, by the eigen-decomposition
+    # of its constant matrix) agree (one mode: Eq. 31 is then exact as well)
+    peak = np.abs(values[:, 3]).max()
+    assert np.abs(values[:, 2] - values[:, 3]).max() < 1e-7 * peak
+    assert "max |numerical - exact (Eq. 29)| over the run" in _flat(text)
     assert _mode_rows(text)[1][0] == pytest.approx(_beam_frequency(50.0, 0.5, 2.0, 0), rel=1e-4)
 
 
@@ -386,7 +390,7 @@ def test_a_case_without_closed_form_still_runs(tmp_path, tether, law):
     np.testing.assert_allclose(values[:, 1], L, rtol=1e-9)
     assert values[0, 2] == pytest.approx(10.0, rel=1e-9)
     text = (tmp_path / "tether-summary.txt").read_text(encoding="utf-8")
-    assert "no closed form" in _flat(text)
+    assert "the paper's closed forms do not apply" in _flat(text)
     assert _law_ratio(text) == pytest.approx(0.5**-0.25, rel=1e-3)
 
 
@@ -543,7 +547,7 @@ def test_in_process_errors_are_one_line_with_exit_code_2(tmp_path, capsys):
         (["simulate", broken, "--out", out], ["broken.toml", "not valid TOML"]),
         (["simulate", negative, "--out", out], ["EI", "-1"]),
         (["simulate", typo, "--out", out], ["'EI_'"]),
-        (["simulate", good, "--out", a_file / "sub"], ["cannot create the output directory"]),
+        (["simulate", good, "--out", a_file / "sub"], ["cannot create or write the output"]),
         (["simulate", "--paper", "cubic"], ["'cubic'"]),
         (["figures"], ["--out"]),
     ]
@@ -661,3 +665,102 @@ def test_figures_of_a_custom_case_name_its_equations(custom_comparisons, eqs):
     finally:
         for fig in figures.values():
             plt.close(fig)
+
+
+# --- what a designer's own case can get wrong -----------------------------------------------
+
+
+@pytest.mark.parametrize(("deployment", "message"), [
+    ({"L_end": 1e200}, r"the length must stay in \[1e-06, 1e\+09\] m"),
+    ({"law": "square-linear", "L_end": 1e300}, r"L_end = 1e\+300 m is out of range"),
+    ({"law": "exponential", "L_end": None, "rate_constant": 5.0},
+     r"the length must stay in \[1e-06, 1e\+09\] m.* to 5.376e\+43 m"),
+    ({"law": "exponential", "L_end": None, "rate_constant": 50.0},
+     r"the length must stay in \[1e-06, 1e\+09\] m.* to inf m"),
+    ({"L_end": 1e-9}, r"the length must stay in \[1e-06, 1e\+09\] m"),
+])
+def test_lengths_out_of_range_are_refused(deployment, message):
+    """Reference: cases.LENGTH_RANGE, [1 µm, 1e9 m]; L = 2 e^(5 × 20) m = 5.376e43 m (by hand),
+    and L = 2 e^(50 × 20) m overflows double precision; L_end² = 1e600 overflows while converting
+    to c (Eq. 23)."""
+    data = _soft_beam(**{k: v for k, v in deployment.items() if v is not None})
+    if deployment.get("L_end", 0) is None:
+        del data["deployment"]["L_end"]
+    with pytest.raises(ValueError, match=message):
+        case_from_mapping(data)
+
+
+def test_nothing_to_simulate_and_bad_points_are_refused():
+    """Reference: a state of zero deflection and velocity stays zero (the equations are linear
+    and homogeneous), so there is nothing to report; points is an integer in [2, 1000001]."""
+    data = _soft_beam()
+    data["initial"]["deflection"] = 0.0
+    case, s = case_from_mapping(data)
+    with pytest.raises(ValueError, match="both zero: nothing moves"):
+        simulate(case, s.method, s.rtol, s.points)
+    case, _ = case_from_mapping(_soft_beam())
+    for points in (1, 2.5, True, 10**7):
+        with pytest.raises(ValueError, match=r"^points must be an integer in \[2, 1000001\]"):
+            simulate(case, points=points)
+
+
+def test_booleans_are_not_modal_coordinates():
+    """Reference: the module docstring: f0 and fdot0 are numbers (TOML true is not 1.0)."""
+    data = _soft_beam()
+    data["initial"] = {"f0": [True], "fdot0": [False]}
+    with pytest.raises(ValueError, match=r"\[initial\] f0 must be a non-empty 1-D sequence"):
+        case_from_mapping(data)
+
+
+def test_a_huge_mix_keeps_its_shares():
+    """Reference: the shares are mix / sum(mix): [1e308, 1e308] is [1/2, 1/2] (the sum would
+    overflow)."""
+    data = _soft_beam()
+    data["initial"]["mix"] = [1e308, 1e308]
+    case, _ = case_from_mapping(data)
+    other = _soft_beam()
+    other["initial"]["mix"] = [1.0, 1.0]
+    reference, _ = case_from_mapping(other)
+    np.testing.assert_array_equal(case.f0, reference.f0)
+
+
+def test_a_slack_tether_fails_before_writing_anything(tmp_path):
+    """Reference: with axial_inertia a retrieval L = L0 e^(-ct) needs ms c² L below the tension
+    3 ms Ω² L, i.e. c² < 3Ω² (c = ln(100)/500 = 9.2e-3 1/s against √3 Ω = 2.0e-3 1/s): the mode
+    has no stiffness, the command fails with one line and writes no file nor folder."""
+    path = tmp_path / "slack.toml"
+    path.write_text(_toml({"tether": {**TETHER, "axial_inertia": True},
+                           "deployment": {"law": "exponential", "L0": 1e4, "L_end": 100.0,
+                                          "duration": 500.0},
+                           "initial": {"deflection": 10.0}}), encoding="utf-8")
+    out = tmp_path / "results"
+    assert main(["simulate", str(path), "--out", str(out)]) == 2
+    assert not out.exists()
+
+
+def test_the_summary_cautions_where_its_numbers_are_rough():
+    """Reference, by hand: the paper's exponential case ends with abs(L̇/L)/ω_1 = b / ω_1(149.7 m)
+    = 0.00729 / (2π · 0.0019876 Hz) = 0.584 > 0.1, where the adiabatic amplitude is rough; its
+    deflection reaches 0.33 m on the 2 m beam (more than 0.1 of the length); the CSV's 20001
+    times (0.0296 s apart) sample its 195 Hz third mode at 0.17 points a period. The worked
+    example (0.1 m on 2 m, 4.4 Hz at 0.015 s steps, abs(L̇/L)/ω_1 ≤ 0.04) has no caution."""
+    import appendage as ap
+
+    text = _flat(summary(simulate(ap.paper_case("exponential"))))
+    slowness = 7.29e-3 / (2 * math.pi * 0.0019876)
+    assert f"abs(L̇/L)/ω of mode 1 reaches {slowness:.3g}" in text
+    assert "caution: the deflection reaches" in text
+    assert re.search(r"fastest mode that moves \(195.5 Hz\) at 0.17\d points a period", text)
+    worked, _ = case_from_mapping(WORKED)
+    assert "caution" not in summary(simulate(worked))
+
+
+def test_modes_excited_by_the_coupling_are_named():
+    """Reference: mode 2 starts at rest, and A_12 ≠ 0 (Eq. 8a) couples it to mode 1 at the rate
+    L̇/L = b = ln(30)/20 = 0.17 1/s of a fast exponential deployment of the soft beam, which is
+    not small against ω_2 (8.8 Hz to 0.0097 Hz), so mode 2 moves (share > 1 % of the peak)."""
+    data = _soft_beam(law="exponential", L_end=60.0)
+    data["initial"]["mix"] = [1.0, 0.0]
+    case, s = case_from_mapping(data)
+    text = _flat(summary(simulate(case, s.method, s.rtol, s.points)))
+    assert re.search(r"mode 2 starts at rest but the coupling excites it to [0-9.e-]+ m", text)

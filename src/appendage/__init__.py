@@ -40,7 +40,7 @@ Closed forms and their validity
     threshold_argument     z* below which that error exceeds a tolerance (10 %)
     AsymptoticValidityWarning  uncoupled(form="asymptotic") ran below z* for some mode
 
-Envelopes and figures
+Comparisons (for figures)
     compare                one case solved every way the paper does, on the grids of Figs. 2-5
 
 Submodules: envelopes (amplitude envelopes and fitted exponents), figures (Figs. 2-5 drawn from

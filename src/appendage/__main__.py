@@ -25,6 +25,8 @@ class _Parser(argparse.ArgumentParser):
 
 def _writable_directory(path):
     out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise argparse.ArgumentTypeError(f"the output directory {out} is a file, not a directory")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
@@ -33,6 +35,19 @@ def _writable_directory(path):
     if not out.is_dir() or not os.access(out, os.W_OK):
         raise argparse.ArgumentTypeError(f"the output directory {out} is not writable")
     return out
+
+
+def _check_directory(out):
+    """Raise a ValueError unless ``out`` is, or can be created as, a writable directory (without
+    creating it: a case that fails leaves nothing behind)."""
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"argument --out: the output directory {out} is a file, not a directory")
+    ancestor = out.absolute()
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir() or not os.access(ancestor, os.W_OK | os.X_OK):
+        raise ValueError(f"argument --out: cannot create or write the output directory {out} "
+                         f"({ancestor} is not a writable directory)")
 
 
 def _parser():
@@ -56,8 +71,9 @@ def _parser():
     source = simulate.add_mutually_exclusive_group(required=True)
     source.add_argument("case", nargs="?", type=Path, help="the case file (TOML)")
     source.add_argument("--paper", choices=CASE_NAMES, help="one of the paper's cases instead")
-    simulate.add_argument("--out", type=_writable_directory, default=Path("."),
-                          help="the directory to write to (created if missing; default .)")
+    simulate.add_argument("--out", type=Path, default=Path("."),
+                          help="the directory to write to (created, once the case is read, if "
+                               "missing; default .)")
     return parser
 
 
@@ -93,8 +109,13 @@ def _simulate(args):
         case, settings, stem = paper_case(args.paper), Settings(), f"paper-{args.paper}"
     else:
         (case, settings), stem = read_case(args.case), args.case.stem
+    _check_directory(args.out)
     report = simulate(case, settings.method, settings.rtol, settings.points, progress=True)
-    paths = write(report, args.out, stem)
+    try:
+        out = _writable_directory(args.out)
+    except argparse.ArgumentTypeError as error:
+        raise ValueError(f"argument --out: {error}") from None
+    paths = write(report, out, stem)
     sys.stdout.write(summary(report))
     print("wrote " + ", ".join(str(p) for p in paths))
 

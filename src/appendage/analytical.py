@@ -26,11 +26,12 @@ E = ``beam_axial_matrix`` or the E of ``tether_tension_matrices``, E_ii = i²π�
 - ``Tether(axial_inertia=True)``, exponential law: L̈ = c² L keeps T(ξ) = ms (3Ω² - c²) L
   - ρ c² L² (1 - ξ), so Eq. 41 holds with λ_i of Eq. 40b for 3Ω² - c² in place of 3Ω² and
   h_i + E_ii = 5 i²π²/6 in place of h_i (the off-diagonal E couples at order c², as A and B do).
-- ``Tether(tether_weight=True)``: no closed form (ValueError). Its weight adds the L-independent
-  stiffness (3Ω²/2) W_ii to Eq. 40a, whose order becomes ν_i² = 1 + 4h_i - 6 (Ω/c)² W_ii
-  (W_ii = 2i²π²/3 - 1/2): imaginary for Table 2 (ν_1² = -387), real only for
+- ``Tether(tether_weight=True)``: its weight adds the L-independent stiffness (3Ω²/2) W_ii to
+  Eq. 40a, a constant like the (L̇/L)² B_ii = c² B_ii already there, so Eq. 41 keeps its form
+  with the order ν_i² = 1 + 4h_i - 6 (Ω/c)² W_ii (W_ii = 2i²π²/3 - 1/2). That order is
+  imaginary for Table 2 (ν_1² = -387): no closed form (ValueError). It is real only for
   c² > 6Ω² W_ii / (1 + 4h_i) (→ 3Ω² for high modes), a retrieval so fast that its own inertia,
-  ms c² L, would slacken the tether.
+  ms c² L, would slacken the tether (``axial_inertia``).
 """
 
 import warnings
@@ -103,18 +104,23 @@ def _exponential_beam(case, n):
 def _exponential_tether(case, n):
     """Eq. 41: f_i = τ Z_ν(λ_i τ), τ = (L_o/L)^(1/2) (Eq. 38), λ_i = (2/c) iπΩ (3 ms / ρ L_o)^(1/2)
     (Eq. 40b), ν = (1 + 4 h_i)^(1/2) with h_i = B_ii - A_ii = i²π²/3; with ``axial_inertia``
-    (L̈/L = c²), 3 ms Ω² - ms c² in λ_i and h_i + E_ii (see the module docstring)."""
+    (L̈/L = c²), 3 ms Ω² - ms c² in λ_i and h_i + E_ii; with ``tether_weight``, ν² less
+    (4/c²)(3Ω²/2) W_ii (see the module docstring)."""
     A, B = case.system.matrices(n)
     E, j, K0 = case.system.axial_force_terms(n)
     s = case.schedule
     c, L0 = -s.rate_constant, s.L0
     order = 1.0 + 4.0 * (np.diag(B) - np.diag(A) + np.diag(E))
     if case.system.tether_weight:
-        weighted = order - 4.0 / c**2 * np.diag(K0)
-        raise ValueError(f"tether_weight=True leaves no closed form: the tether's weight adds the "
-                         f"length-independent stiffness (3 Omega^2 / 2) W_ii to Eq. 40a, whose "
-                         f"Bessel order becomes nu_1^2 = {weighted[0]:.4g} (see the module "
-                         f"docstring); use integrate")
+        order = order - 4.0 / c**2 * np.diag(K0)
+        if np.any(order <= 0):
+            bad = int(np.argmax(order <= 0))
+            raise ValueError(f"tether_weight=True leaves no closed form here: the tether's weight "
+                             f"adds the length-independent stiffness (3 Omega^2 / 2) W_ii to "
+                             f"Eq. 40a, whose Bessel order becomes nu_{bad + 1}^2 = "
+                             f"{order[bad]:.4g} < 0 (real only for a retrieval rate c^2 > "
+                             f"6 Omega^2 W_ii / (1 + 4 h_i); see the module docstring); use "
+                             f"integrate")
     k = case.system.stiffness_law(n)[0] - c**2 * j
     if np.any(k <= 0):
         raise ValueError(f"axial_inertia with c = {c:g} 1/s leaves no tension: the uniform part "
@@ -275,7 +281,8 @@ def uncoupled(case, t, form="bessel", library="mpmath"):
     ``AsymptoticValidityWarning`` naming each mode whose Bessel argument z falls during the run
     below ``asymptotics.threshold_argument``, where the form errs by more than 10 %, saying when
     and by how much. With a system's switches on, the orders the module docstring derives;
-    ``Tether(tether_weight=True)`` has no closed form (ValueError). ``library``: how the Bessel
+    ``Tether(tether_weight=True)`` has a closed form only for a very fast retrieval (else a
+    ValueError). ``library``: how the Bessel
     functions are evaluated, "mpmath" (exact, about 1 ms a point) or "scipy" (scipy.special, for
     dense grids).
 
@@ -317,6 +324,11 @@ def asymptotic_validity(case, t):
     return _invalid_modes(case, t, form, _asymptotic(case, t, form)[0])
 
 
+def _percent_bound(bound):
+    """A bound as a percentage, or "above 1000 %" where it says nothing more."""
+    return f"{100 * bound:.3g} %" if bound <= 10 else "above 1000 %"
+
+
 def _invalid_modes(case, t, form, asymptotic):
     """The sentences of ``asymptotic_validity`` for the asymptotic solution f = ``asymptotic``:
     where (ε of asymptotics.py, exact, and its DLMF 10.17.14 bound) and what that did to this
@@ -343,7 +355,7 @@ def _invalid_modes(case, t, form, asymptotic):
             f"[{t[first]:.4g}, {t[last]:.4g}] s (L from {length[first]:.4g} to "
             f"{length[last]:.4g} m); at its smallest, z = {z_min[i]:.3g} (t = {t[k]:.4g} s), the "
             f"large-argument form is off by {100 * large_argument_error(nu, z_min[i]):.3g} % of "
-            f"the envelope (DLMF 10.17.14 bound {100 * dlmf_bound(nu, z_min[i]):.3g} %); over "
+            f"the envelope (DLMF 10.17.14 bound {_percent_bound(dlmf_bound(nu, z_min[i]))}); over "
             f"this run the asymptotic solution differs from the exact Bessel one by up to "
             f"{100 * run:.3g} % of this mode's peak")
     return lines

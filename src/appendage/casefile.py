@@ -24,7 +24,7 @@ value out of range, is a ``ValueError`` naming it. The file, with units::
     modes = 3                   # modes integrated (default: the case's n; at most 20)
     method = "magnus"           # or one of solve_ivp's (see integrate)
     rtol = 1e-10
-    points = 20001              # output times, evenly spaced over [0, duration]
+    points = 20001              # output times of the CSV, evenly spaced over [0, duration]
 """
 
 import math
@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from . import validation
-from .cases import MAX_INTEGRATED_MODES, Case
+from .cases import LENGTH_RANGE, MAX_INTEGRATED_MODES, Case
 from .initial import modes_from_deflection
 from .numerical import MAGNUS_RTOL, METHODS, SOLVE_IVP_RTOL
 from .schedules import Exponential, SquareLinear, Uniform
@@ -124,9 +124,15 @@ def _schedule(data, where):
         if L_end == L0:
             raise ValueError("[deployment]: L_end must differ from L0 (a fixed length is not a "
                              "deployment)")
-        value = {"uniform": (L_end - L0) / duration,
-                 "exponential": math.log(L_end / L0) / duration,
-                 "square-linear": (L_end**2 - L0**2) / duration}[law]
+        constant_from_end = {"uniform": lambda: (L_end - L0) / duration,
+                             "exponential": lambda: math.log(L_end / L0) / duration,
+                             "square-linear": lambda: (L_end**2 - L0**2) / duration}[law]
+        try:
+            value = constant_from_end()
+        except OverflowError:
+            low, high = LENGTH_RANGE
+            raise ValueError(f"[deployment]: L_end = {L_end:g} m is out of range (the length "
+                             f"must stay in [{low:g}, {high:g}] m)") from None
     else:
         value = table[constant]
     try:

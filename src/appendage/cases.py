@@ -12,6 +12,10 @@ from .systems import Beam, Tether
 MAX_INTEGRATED_MODES = 20
 """Largest number of modes the solvers accept."""
 
+LENGTH_RANGE = (1e-6, 1e9)
+"""The lengths (m) a case may pass through: from a micrometre to a million kilometres, so that
+L, L̇ and L^-p stay finite in double precision."""
+
 MAX_MODAL_VALUE = 1e20
 """Largest magnitude of f0 and fdot0 accepted: far beyond any deflection the linear theory
 describes, and small enough that the solvers' arithmetic stays finite."""
@@ -39,13 +43,20 @@ class Case:
         if not isinstance(self.schedule, Schedule):
             raise ValueError(f"schedule must be a Uniform, Exponential or SquareLinear schedule, "
                              f"got {self.schedule!r}")
+        t_end = validation.positive("t_end", self.t_end)
+        self.schedule.check_positive(t_end)
+        with np.errstate(over="ignore"):
+            ends = self.schedule.length(np.array([0.0, t_end]))
+        low, high = LENGTH_RANGE
+        if not np.all((ends >= low) & (ends <= high)):
+            raise ValueError(f"the length must stay in [{low:g}, {high:g}] m, but "
+                             f"{self.schedule!r} goes from {ends[0]:.4g} m to {ends[1]:.4g} m "
+                             f"over [0, t_end = {t_end:g}] s")
         f0 = validation.finite_vector("f0", self.f0, MAX_MODAL_VALUE)
         fdot0 = validation.finite_vector("fdot0", self.fdot0, MAX_MODAL_VALUE)
         validation.count("len(f0)", len(f0), MAX_INTEGRATED_MODES)
         if len(fdot0) != len(f0):
             raise ValueError(f"fdot0 must have the length of f0 ({len(f0)}), got {len(fdot0)}")
-        t_end = validation.positive("t_end", self.t_end)
-        self.schedule.check_positive(t_end)
         object.__setattr__(self, "f0", f0)
         object.__setattr__(self, "fdot0", fdot0)
         object.__setattr__(self, "t_end", t_end)

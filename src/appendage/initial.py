@@ -54,6 +54,8 @@ def modes_from_deflection(system, schedule, deflection, velocity=0.0, mix=(1.0,)
     velocity = validation.finite("velocity", velocity)
     mix = validation.finite_vector("mix", mix)
     validation.count("len(mix)", len(mix), MAX_INTEGRATED_MODES)
+    if np.any(mix != 0):
+        mix = mix / np.abs(mix).max()   # the shares are scale-free; this keeps the sum finite
     total = mix.sum()
     if total == 0:
         raise ValueError(f"mix must have a nonzero sum (the shares are mix / sum(mix)), got "
@@ -92,8 +94,9 @@ def modes_from_shape(system, schedule, shape, velocity=None, n=3):
     u(y, 0) = ``shape(y)`` (m; y in m from the root, 0 ≤ y ≤ L0) and the transverse velocity of
     the material at y, ``velocity(y)`` (m/s; None: at rest), both functions of y.
 
-    The shape functions are orthonormal on [0, 1] (Eqs. 6a, 34b), so f_i = L^(-e) ∫ u φ_i dξ and,
-    from the convective velocity w of the module docstring,
+    With u = L^e Σ f_i φ_i(ξ), ξ = y/L (e = -1/2 for a beam, 0 for a tether), and shape functions
+    orthonormal on [0, 1] (Eqs. 6a, 34b), f_i = L^(-e) ∫ u φ_i dξ and, from the material
+    (convective) velocity w = ∂u/∂t + L̇ ∂u/∂y of the module docstring,
     ḟ_i = L^(-e) ∫ w φ_i dξ - (L̇/L) (e f_i + Σ_j f_j ∫ (1 - ξ) φ_j' φ_i dξ): the least-squares
     fit of the n-mode series to the shape, exact for a shape that is such a series. The integrals
     are by scipy.integrate.quad_vec (the functions must be smooth and vectorised in y).

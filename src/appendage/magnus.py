@@ -351,7 +351,9 @@ def _integrate(case, t, n, rtol, reached):
         attempts += 1
         if len(steps) > MAX_STEPS or dt <= 1e-12 * t_end:
             raise RuntimeError(f"method='magnus' cannot meet rtol = {rtol:g}: the step fell to "
-                               f"{dt:.3g} s at t = {t_a:.6g} s after {len(steps)} steps")
+                               f"{dt:.3g} s at t = {t_a:.6g} s after {len(steps)} steps (it "
+                               f"needs the modal frequencies to be fast against L̇/L; try "
+                               f"method='DOP853')")
         step = _Step(problem, t_a, t_a + dt, q)
         if step.failed:
             dt /= 2.0

@@ -4,6 +4,7 @@ exact Bessel and the asymptotic forms where the case has them, and a short text 
 and whether the asymptotic form holds there). ``python -m appendage simulate`` writes it out as
 CSV, a figure and the summary."""
 
+import numbers
 import textwrap
 import warnings
 from dataclasses import dataclass, field
@@ -13,7 +14,7 @@ import numpy as np
 
 from .analytical import bessel_arguments, uncoupled
 from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_argument_error
-from .casefile import describe
+from .casefile import MAX_POINTS, describe
 from .comparison import Comparison, compare
 from .envelopes import fit_exponent, modal_amplitude, modal_frequency
 from .numerical import integrate
@@ -23,15 +24,26 @@ LAWS = {"Beam": (0.5, "L^(1/2)"), "Tether": (-0.25, "L^(-1/4)")}
 """The paper's amplitude law for each system: exponent and its name."""
 
 
+SLOW = 0.1
+"""Largest slowness abs(L̇/L)/ω_i at which the summary trusts the adiabatic amplitude."""
+
+LARGE_DEFLECTION = 0.1
+"""Largest peak deflection / length at which the summary does not remind of the linear theory."""
+
+
 @dataclass(frozen=True, eq=False)
 class Report:
     """``case`` solved: ``numerical`` (a Solution on ``t``), and, where the case has a closed form,
     ``comparison`` (the Comparison of Figs. 2-5) and ``bessel`` (the exact uncoupled form on
-    ``t``, None for the square-linear case, whose Eq. 31 is both forms); ``closed_form`` says
-    why there is none otherwise; ``warnings``, the messages of ``AsymptoticValidityWarning``."""
+    ``t``, None for the square-linear case, whose Eq. 31 is both forms, and whose exact coupled
+    Eq. 29 is ``comparison.exact``); ``closed_form`` says why there is none otherwise;
+    ``warnings``, the messages of ``AsymptoticValidityWarning``; ``rows``, the indices of ``t``
+    at the ``points`` evenly spaced output times (the CSV's rows; ``t`` adds the grids of
+    ``compare``)."""
 
     case: object
     t: np.ndarray
+    rows: np.ndarray
     numerical: object
     comparison: Comparison | None
     bessel: object
@@ -41,10 +53,26 @@ class Report:
     warnings: list = field(default_factory=list)
 
 
+def _check(case, points):
+    """Refuse a case with nothing to simulate or no oscillation, and a bad ``points``."""
+    if isinstance(points, bool) or not isinstance(points, numbers.Integral) \
+            or not 2 <= points <= MAX_POINTS:
+        raise ValueError(f"points must be an integer in [2, {MAX_POINTS}], got {points!r}")
+    if not (np.any(case.f0 != 0) or np.any(case.fdot0 != 0)):
+        raise ValueError("the initial deflection and velocity are both zero: nothing moves "
+                         "(give a nonzero deflection, velocity, f0 or fdot0)")
+    try:
+        modal_frequency(case, np.linspace(0.0, case.t_end, 201))
+    except ValueError as error:
+        raise ValueError(f"{error} (with axial_inertia, the deployment's acceleration L̈ must "
+                         f"stay below what the stiffness or tension can carry)") from None
+
+
 def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
     """Solve ``case``: ``integrate`` with ``method`` and ``rtol`` on ``points`` evenly spaced times
-    (plus the grids of ``compare``), and the closed forms where the case has them. ``progress``:
-    a progress bar on a terminal. Returns a ``Report``."""
+    (at least 2; plus the grids of ``compare``), and the closed forms where the case has them.
+    ``progress``: a progress bar on a terminal. Returns a ``Report``."""
+    _check(case, points)
     try:
         uncoupled(case, [0.0], form="bessel", library="scipy")
         closed_form = ""
@@ -53,8 +81,9 @@ def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
     if closed_form:
         t = np.linspace(0.0, case.t_end, points)
         numerical = integrate(case, t, method=method, rtol=rtol, progress=progress)
-        return Report(case=case, t=t, numerical=numerical, comparison=None, bessel=None,
-                      closed_form=closed_form, method=method, rtol=rtol)
+        return Report(case=case, t=t, rows=np.arange(points), numerical=numerical,
+                      comparison=None, bessel=None, closed_form=closed_form, method=method,
+                      rtol=rtol)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", AsymptoticValidityWarning)
         comparison = compare(case, n_dense=points, method=method, rtol=rtol, progress=progress)
@@ -63,22 +92,37 @@ def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
         if not issubclass(w.category, AsymptoticValidityWarning):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     t = comparison.t
+    # the evenly spaced times, as compare merged them (within 1e-9 t_end of the even grid)
+    rows = _nearest(t, np.linspace(0.0, case.t_end, points))
     has_bessel = comparison.exact is None
     bessel = uncoupled(case, t, form="bessel", library="scipy") if has_bessel else None
-    return Report(case=case, t=t, numerical=comparison.numerical, comparison=comparison,
-                  bessel=bessel, closed_form="", method=method, rtol=rtol, warnings=messages)
+    return Report(case=case, t=t, rows=rows, numerical=comparison.numerical,
+                  comparison=comparison, bessel=bessel, closed_form="", method=method, rtol=rtol,
+                  warnings=messages)
+
+
+def _nearest(t, targets):
+    """The index of the time of ``t`` (sorted) nearest to each of ``targets``."""
+    index = np.clip(np.searchsorted(t, targets), 1, len(t) - 1)
+    return np.where(np.abs(t[index - 1] - targets) <= np.abs(t[index] - targets), index - 1, index)
 
 
 def table(report):
-    """The columns of the CSV: (header, 2-D array) with t (s), L (m) and the deflections (m)
-    of the numerical, exact Bessel and asymptotic solutions that the case has."""
+    """The columns of the CSV: (header, 2-D array) at the evenly spaced output times, with t (s),
+    L (m) and the deflections (m) of the solutions the case has: numerical (coupled Eq. 7 / 35),
+    exact coupled (Eq. 29, square-linear case), exact uncoupled Bessel and asymptotic forms, or
+    for the square-linear case its uncoupled Eq. 31 (exact for Eq. 30: both forms at once)."""
     columns = {"t_s": report.t, "L_m": report.numerical.length,
                "numerical_m": report.numerical.deflection}
-    if report.comparison is not None:
-        if report.bessel is not None:
+    comparison = report.comparison
+    if comparison is not None:
+        if comparison.exact is not None:
+            columns["exact_eq29_m"] = comparison.exact.deflection
+            columns["uncoupled_eq31_m"] = comparison.asymptotic.deflection
+        else:
             columns["bessel_m"] = report.bessel.deflection
-        columns["asymptotic_m"] = report.comparison.asymptotic.deflection
-    return list(columns), np.column_stack(list(columns.values()))
+            columns["asymptotic_m"] = comparison.asymptotic.deflection
+    return list(columns), np.column_stack(list(columns.values()))[report.rows]
 
 
 def _where(case):
@@ -92,7 +136,7 @@ def summary(report):
     lines = [describe(case),
              f"initial {_where(case)} deflection {numerical.deflection[0]:.4g} m; modes "
              f"integrated n = {n} ({report.method}, rtol = {report.rtol:g}); "
-             f"{len(report.t)} output times"]
+             f"{len(report.rows)} output times in the CSV"]
     omega = modal_frequency(case, np.array([0.0, case.t_end]))
     try:
         nu, z = bessel_arguments(case, report.t)
@@ -113,6 +157,7 @@ def summary(report):
         lines.append(row)
     lines.append("")
     lines += _growth(report)
+    lines += _checks(report, omega)
     lines.append("")
     lines += _validity(report, nu, z)
     return "\n".join(_wrap(line) for line in lines) + "\n"
@@ -126,7 +171,8 @@ def _wrap(line, width=90):
 
 
 def _growth(report):
-    """Amplitude growth of the mode that starts largest, against the paper's law."""
+    """Amplitude growth of the mode that starts largest, against the paper's law, and whether
+    the adiabatic amplitude that measures it means anything here."""
     case, numerical = report.case, report.numerical
     amplitude = modal_amplitude(case, numerical)
     mode = int(np.argmax(amplitude.deflection[:, 0]))
@@ -141,62 +187,104 @@ def _growth(report):
         lines.append(f"fitted exponent of that amplitude against L: {fit.exponent:.4f} "
                      f"(law {exponent:g}; largest departure from the fitted power law "
                      f"{100 * fit.max_deviation:.2g} %)")
-    lines.append(f"peak |deflection| {np.abs(numerical.deflection).max():.4g} m; final "
-                 f"deflection {numerical.deflection[-1]:.4g} m")
+    slowness = float(amplitude.slowness[mode].max())
+    if slowness > SLOW:
+        lines.append(f"caution: the amplitude above is adiabatic, sqrt(f² + (ḟ/ω)²), which needs "
+                     f"abs(L̇/L) ≪ ω; here abs(L̇/L)/ω of mode {mode + 1} reaches "
+                     f"{slowness:.3g} (above {SLOW:g}), so its growth and exponent are rough")
+    return lines
+
+
+def _checks(report, omega):
+    """The peak deflection against the length (linear theory), the modes excited by coupling,
+    and whether the CSV's times resolve the fastest mode."""
+    case, numerical = report.case, report.numerical
+    u = np.abs(numerical.deflection)
+    k = int(u.argmax())
+    lines = [f"peak |deflection| {u[k]:.4g} m at t = {report.t[k]:.4g} s; final deflection "
+             f"{numerical.deflection[-1]:.4g} m"]
+    ratio = float((u / numerical.length).max())
+    if ratio > LARGE_DEFLECTION:
+        lines.append(f"caution: the deflection reaches {ratio:.3g} of the length; the paper's "
+                     f"linear theory assumes deflections small against it")
+    share = modal_amplitude(case, numerical).deflection.max(axis=1)
+    at_rest = np.flatnonzero((case.f0 == 0) & (case.fdot0 == 0) & (share > 0.01 * u.max()))
+    for i in at_rest:
+        lines.append(f"mode {i + 1} starts at rest but the coupling excites it to "
+                     f"{share[i]:.4g} m at the {_where(case)} ({100 * share[i] / u.max():.3g} % "
+                     f"of the peak)")
+    moving = (case.f0 != 0) | (case.fdot0 != 0) | (share > 0.01 * u.max())
+    fastest = float(omega[moving].max())
+    per_period = 2 * np.pi / (fastest * case.t_end / (len(report.rows) - 1))
+    if per_period < 10:
+        hertz = fastest / (2 * np.pi)
+        lines.append(f"caution: the CSV samples the fastest mode that moves ({hertz:.4g} Hz) at "
+                     f"{per_period:.3g} points a period; raise [solve] points for a resolved "
+                     f"history (the solution itself is computed to rtol)")
     return lines
 
 
 def _validity(report, nu, z):
     """Whether the closed forms hold: the smallest Bessel argument, the warning, the differences."""
-    if report.comparison is None:
-        return [f"no closed form: {report.closed_form}"]
+    comparison = report.comparison
+    if comparison is None:
+        return [f"the paper's closed forms do not apply: {report.closed_form}"]
     lines = []
     if z is None:
         lines.append("the square-linear law has no Bessel form: Eq. 31 solves the uncoupled "
-                     "Eq. 30 exactly, so it has no large-argument approximation to check")
+                     "Eq. 30 exactly, so there is no large-argument approximation to check; "
+                     "Eq. 29 solves the coupled Eq. 7 exactly")
+        exact = comparison.exact.deflection
+        for label, values in (("numerical - exact (Eq. 29)", comparison.numerical.deflection),
+                              ("uncoupled Eq. 31 - exact (Eq. 29)",
+                               comparison.asymptotic.deflection)):
+            lines.append(f"max |{label}| over the run: "
+                         f"{100 * np.abs(values - exact).max() / comparison.peak:.3g} % of the "
+                         f"peak deflection")
+        return lines
+    started = (report.case.f0 != 0) | (report.case.fdot0 != 0)
+    smallest = np.where(started, z.min(axis=1), np.inf)
+    i = int(np.argmin(smallest))
+    k = int(np.argmin(z[i]))
+    lines.append(f"smallest Bessel argument of a started mode: z = {z[i, k]:.4g} "
+                 f"(mode {i + 1}, order nu = {nu[i]:.4g}, t = {report.t[k]:.4g} s), where the "
+                 f"large-argument form errs by "
+                 f"{100 * float(large_argument_error(nu[i], z[i, k])):.3g} % of the envelope")
+    errors = np.where(started, large_argument_error(nu, z.min(axis=1)), 0.0)
+    failing = np.flatnonzero(errors > ASYMPTOTIC_TOLERANCE)
+    if failing.size:
+        lines.append(f"the asymptotic form does NOT hold for mode(s) "
+                     f"{', '.join(str(m + 1) for m in failing)}: its error exceeds "
+                     f"{100 * ASYMPTOTIC_TOLERANCE:g} % there (see the warning)")
     else:
-        started = (report.case.f0 != 0) | (report.case.fdot0 != 0)
-        smallest = np.where(started, z.min(axis=1), np.inf)
-        i = int(np.argmin(smallest))
-        k = int(np.argmin(z[i]))
-        lines.append(f"smallest Bessel argument of a started mode: z = {z[i, k]:.4g} "
-                     f"(mode {i + 1}, order nu = {nu[i]:.4g}, t = {report.t[k]:.4g} s), where the "
-                     f"large-argument form errs by "
-                     f"{100 * float(large_argument_error(nu[i], z[i, k])):.3g} % of the envelope")
-        errors = np.where(started, large_argument_error(nu, z.min(axis=1)), 0.0)
-        failing = np.flatnonzero(errors > ASYMPTOTIC_TOLERANCE)
-        if failing.size:
-            lines.append(f"the asymptotic form does NOT hold for mode(s) "
-                         f"{', '.join(str(m + 1) for m in failing)}: its error exceeds "
-                         f"{100 * ASYMPTOTIC_TOLERANCE:g} % there (see the warning)")
-        else:
-            lines.append(f"the asymptotic form holds for every started mode: its error stays "
-                         f"at or below {100 * errors.max():.3g} % (threshold "
-                         f"{100 * ASYMPTOTIC_TOLERANCE:g} %)")
+        lines.append(f"the asymptotic form holds for every started mode: its error stays "
+                     f"at or below {100 * errors.max():.3g} % (threshold "
+                     f"{100 * ASYMPTOTIC_TOLERANCE:g} %)")
     lines += [f"warning (AsymptoticValidityWarning): {message}" for message in report.warnings]
-    for key, error in report.comparison.errors().items():
-        lines.append(f"max |{key}| over the run: {100 * error.max() / report.comparison.peak:.3g} "
+    for key, error in comparison.errors().items():
+        lines.append(f"max |{key}| over the run: {100 * error.max() / comparison.peak:.3g} "
                      f"% of the peak deflection")
     return lines
 
 
 def write(report, out, stem, formats=("png", "svg", "pdf")):
     """Write ``report`` to the directory ``out``: ``stem``.csv, the figure (``stem``.png, .svg,
-    .pdf) and ``stem``-summary.txt. Returns the paths written."""
+    .pdf) and ``stem``-summary.txt. Everything is computed before the first file is written.
+    Returns the paths written."""
     import matplotlib.pyplot as plt
 
     from .figures import case_figure, save_figure, solution_figure
 
     out = Path(out)
-    header, values = table(report)
-    csv = out / f"{stem}.csv"
-    np.savetxt(csv, values, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+    text, (header, values) = summary(report), table(report)
     if report.comparison is None:
         fig = solution_figure(report.case, report.numerical)
     else:
         fig = case_figure(report.comparison)
+    csv = out / f"{stem}.csv"
+    np.savetxt(csv, values, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
     paths = [csv, *save_figure(fig, out / stem, formats)]
     plt.close(fig)
-    text = out / f"{stem}-summary.txt"
-    text.write_text(summary(report), encoding="utf-8")
-    return [*paths, text]
+    summary_path = out / f"{stem}-summary.txt"
+    summary_path.write_text(text, encoding="utf-8")
+    return [*paths, summary_path]

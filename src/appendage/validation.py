@@ -47,11 +47,14 @@ def finite_vector(name, values, bound=None):
     """Return ``values`` as a 1-D float array with at least one entry, all finite (and at most
     ``bound`` in magnitude if given)."""
     message = f"{name} must be a non-empty 1-D sequence of finite numbers, got {values!r}"
+    if isinstance(values, (list, tuple)) and any(isinstance(v, (bool, np.bool_)) for v in values):
+        raise ValueError(message)
     try:
         array = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(message) from None
-    if array.ndim != 1 or array.size == 0 or not np.all(np.isfinite(array)):
+    if (array.ndim != 1 or array.size == 0 or np.asarray(values).dtype == bool
+            or not np.all(np.isfinite(array))):
         raise ValueError(message)
     if bound is not None and np.abs(array).max() > bound:
         raise ValueError(f"{name} must lie in [-{bound:g}, {bound:g}], got an entry of "
