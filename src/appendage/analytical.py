@@ -306,19 +306,20 @@ def uncoupled(case, t, form="bessel", library="mpmath"):
             invalid = _invalid_modes(case, t, bessel_form, f)
             if invalid:
                 warnings.warn(f"the large-argument (asymptotic) form errs by more than "
-                              f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: " + "; ".join(invalid)
-                              + ". Use form='bessel'.", AsymptoticValidityWarning, stacklevel=2)
+                              f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: "
+                              + "; ".join(invalid.values()) + ". Use form='bessel'.",
+                              AsymptoticValidityWarning, stacklevel=2)
     return Solution.of(case, t, f, fdot)
 
 
 def asymptotic_validity(case, t):
-    """Where the large-argument (asymptotic) form of ``case`` fails over the times ``t`` (s): one
-    sentence for each started mode whose Bessel argument falls below
+    """Where the large-argument (asymptotic) form of ``case`` fails over the times ``t`` (s): a
+    dict {mode number: sentence} for each started mode whose Bessel argument falls below
     ``asymptotics.threshold_argument`` (where the form errs by more than 10 % of the envelope),
-    saying when and by how much; an empty list if none does, or if the case has no Bessel form
-    (the square-linear Eq. 31 is exact). The sentences of ``AsymptoticValidityWarning``."""
+    saying when and by how much; empty if none does, or if the case has no Bessel form (the
+    square-linear Eq. 31 is exact). The sentences of ``AsymptoticValidityWarning``."""
     if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
-        return []
+        return {}
     t = case.times(t)
     form = _bessel_form(case)
     return _invalid_modes(case, t, form, _asymptotic(case, t, form)[0])
@@ -336,21 +337,20 @@ def _invalid_modes(case, t, form, asymptotic):
     z = np.outer(form.kappa, form.w(t))
     worst = z.argmin(axis=1)
     z_min = z[np.arange(case.n), worst]
-    started = (case.f0 != 0) | (case.fdot0 != 0)   # a mode at rest stays at rest: no error
     invalid = np.flatnonzero((large_argument_error(form.nu, z_min) > ASYMPTOTIC_TOLERANCE)
-                             & started)
+                             & case.started)   # a mode at rest stays at rest: no error
     if invalid.size == 0:
-        return []
+        return {}
     exact, _ = _bessel(case, t, form, "scipy")
     length = case.schedule.length(t)
-    lines = []
+    sentences = {}
     for i in invalid:
         nu, k = form.nu[i], worst[i]
         z_star = threshold_argument(nu)
         below = np.flatnonzero(z[i] < z_star)
         first, last = below[0], below[-1]
         run = np.abs(asymptotic[i] - exact[i]).max() / max(np.abs(exact[i]).max(), 1e-300)
-        lines.append(
+        sentences[int(i) + 1] = (
             f"mode {i + 1} (order nu = {nu:.4g}): z < z* = {z_star:.3g} for t in "
             f"[{t[first]:.4g}, {t[last]:.4g}] s (L from {length[first]:.4g} to "
             f"{length[last]:.4g} m); at its smallest, z = {z_min[i]:.3g} (t = {t[k]:.4g} s), the "
@@ -358,4 +358,4 @@ def _invalid_modes(case, t, form, asymptotic):
             f"the envelope (DLMF 10.17.14 bound {_percent_bound(dlmf_bound(nu, z_min[i]))}); over "
             f"this run the asymptotic solution differs from the exact Bessel one by up to "
             f"{100 * run:.3g} % of this mode's peak")
-    return lines
+    return sentences

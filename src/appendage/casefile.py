@@ -37,7 +37,7 @@ import numpy as np
 from . import validation
 from .cases import LENGTH_RANGE, MAX_INTEGRATED_MODES, Case
 from .initial import modes_from_deflection
-from .numerical import MAGNUS_RTOL, METHODS, SOLVE_IVP_RTOL
+from .numerical import METHODS, rtol_range
 from .schedules import Exponential, SquareLinear, Uniform
 from .systems import Beam, Tether
 
@@ -48,6 +48,10 @@ LAWS = {"uniform": ("V", Uniform), "exponential": ("rate_constant", Exponential)
 SYSTEMS = {"beam": (Beam, ("EI", "m"), ("axial_inertia",)),
            "tether": (Tether, ("ms", "rho", "Omega"), ("tether_weight", "axial_inertia"))}
 """Each system's table: its class, required numbers and optional switches."""
+
+_CONSTANT_TEXT = {"V": ("V = ", "m/s"), "rate_constant": ("rate constant ", "1/s"),
+                  "c": ("c = ", "m²/s")}
+"""How ``describe`` names each law's constant, and its unit."""
 
 MAX_POINTS = 1_000_001
 """Most output times accepted."""
@@ -170,12 +174,9 @@ def _settings(data, where):
     modes = table.get("modes")
     if modes is not None:
         modes = validation.count("[solve] modes", modes, MAX_INTEGRATED_MODES)
-    points = table.get("points", 20_001)
-    if isinstance(points, bool) or not isinstance(points, int) or not 2 <= points <= MAX_POINTS:
-        raise ValueError(f"[solve] points must be an integer in [2, {MAX_POINTS}], got "
-                         f"{points!r}")
+    points = validation.count("[solve] points", table.get("points", 20_001), MAX_POINTS, lower=2)
     rtol = validation.positive("[solve] rtol", table.get("rtol", 1e-10))
-    low, high = MAGNUS_RTOL if method == "magnus" else SOLVE_IVP_RTOL
+    low, high = rtol_range(method)
     if not low <= rtol <= high:
         raise ValueError(f"[solve] rtol must lie in [{low:.3g}, {high:g}] for method "
                          f"{method!r}, got {rtol:g}")
@@ -229,15 +230,14 @@ def describe(case):
     system, s = case.system, case.schedule
     if isinstance(system, Beam):
         text = f"beam EI = {system.EI:g} N m², m = {system.m:g} kg/m"
-        switches = ("axial_inertia",)
     else:
         text = (f"tether ms = {system.ms:g} kg, rho = {system.rho:g} kg/m, "
                 f"Omega = {system.Omega:g} rad/s")
-        switches = ("tether_weight", "axial_inertia")
+    switches = SYSTEMS["beam" if isinstance(system, Beam) else "tether"][2]
     on = [name for name in switches if getattr(system, name)]
     text += f" ({', '.join(on)} on)" if on else " (the paper's model)"
     L = case.schedule.length(np.array([0.0, case.t_end]))
-    law = {Uniform: f"uniform, V = {getattr(s, 'V', 0):.4g} m/s",
-           Exponential: f"exponential, rate constant {getattr(s, 'rate_constant', 0):.4g} 1/s",
-           SquareLinear: f"square-linear, c = {getattr(s, 'c', 0):.4g} m²/s"}[type(s)]
-    return f"{text}; {law}: L = {L[0]:.4g} m to {L[1]:.4g} m in {case.t_end:g} s"
+    name, (constant, _) = next((n, law) for n, law in LAWS.items() if isinstance(s, law[1]))
+    label, unit = _CONSTANT_TEXT[constant]
+    return (f"{text}; {name}, {label}{getattr(s, constant):.4g} {unit}: L = {L[0]:.4g} m to "
+            f"{L[1]:.4g} m in {case.t_end:g} s")

@@ -66,6 +66,12 @@ class Case:
         """The number of modes given initial conditions."""
         return len(self.f0)
 
+    @property
+    def started(self):
+        """A boolean array of shape (n,): True for each mode with a nonzero f_i(0) or ḟ_i(0) (a
+        mode at rest stays at rest in its uncoupled equation)."""
+        return (self.f0 != 0) | (self.fdot0 != 0)
+
     def initial_state(self, n=None):
         """(f(0), ḟ(0)) for ``n`` modes, padded with zeros beyond the case's own n: arrays of
         shape (n,), m^(3/2) and m^(3/2)/s for a beam, m and m/s for a tether."""

@@ -71,12 +71,17 @@ WINDOWS = {"uniform": (0.0, 1.0), "exponential": (0.0, 1.0), "square": (0.0, 1.0
 the start; for the tether, the end of the retrieval, where the solutions part most."""
 
 
+def nearest_index(times, values):
+    """The index of the time of ``times`` (sorted, at least two) nearest to each of ``values``."""
+    index = np.clip(np.searchsorted(times, values), 1, len(times) - 1)
+    left_nearer = np.abs(times[index - 1] - values) <= np.abs(times[index] - values)
+    return np.where(left_nearer, index - 1, index)
+
+
 def _snap(values, targets, tolerance):
     """``values`` with each one within ``tolerance`` of a time of ``targets`` (sorted) replaced by
     that time: merged grids then hold no times a rounding error apart."""
-    index = np.clip(np.searchsorted(targets, values), 1, len(targets) - 1)
-    left, right = targets[index - 1], targets[index]
-    nearest = np.where(np.abs(values - left) <= np.abs(values - right), left, right)
+    nearest = targets[nearest_index(targets, values)]
     return np.where(np.abs(values - nearest) <= tolerance, nearest, values)
 
 

@@ -27,6 +27,11 @@ a warning, so a smaller rtol would not be honoured."""
 _IMPLICIT = ("Radau", "BDF", "LSODA")
 
 
+def rtol_range(method):
+    """The (lowest, highest) rtol ``integrate`` accepts for ``method``."""
+    return MAGNUS_RTOL if method == "magnus" else SOLVE_IVP_RTOL
+
+
 def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=False):
     """Integrate the coupled Eq. 7 (beam) or Eq. 35 (tether).
 
@@ -51,7 +56,7 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
     rtol = validation.positive("rtol", rtol)
-    low, high = MAGNUS_RTOL if method == "magnus" else SOLVE_IVP_RTOL
+    low, high = rtol_range(method)
     if not low <= rtol <= high:
         raise ValueError(f"rtol must lie in [{low:.3g}, {high:g}] for method={method!r}, "
                          f"got {rtol:g}")

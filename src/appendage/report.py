@@ -4,7 +4,6 @@ exact Bessel and the asymptotic forms where the case has them, and a short text 
 and whether the asymptotic form holds there). ``python -m appendage simulate`` writes it out as
 CSV, a figure and the summary."""
 
-import numbers
 import textwrap
 import warnings
 from dataclasses import dataclass, field
@@ -12,10 +11,11 @@ from pathlib import Path
 
 import numpy as np
 
+from . import validation
 from .analytical import bessel_arguments, uncoupled
 from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_argument_error
 from .casefile import MAX_POINTS, describe
-from .comparison import Comparison, compare
+from .comparison import Comparison, compare, nearest_index
 from .envelopes import fit_exponent, modal_amplitude, modal_frequency
 from .numerical import integrate
 from .systems import Beam
@@ -55,10 +55,8 @@ class Report:
 
 def _check(case, points):
     """Refuse a case with nothing to simulate or no oscillation, and a bad ``points``."""
-    if isinstance(points, bool) or not isinstance(points, numbers.Integral) \
-            or not 2 <= points <= MAX_POINTS:
-        raise ValueError(f"points must be an integer in [2, {MAX_POINTS}], got {points!r}")
-    if not (np.any(case.f0 != 0) or np.any(case.fdot0 != 0)):
+    validation.count("points", points, MAX_POINTS, lower=2)
+    if not case.started.any():
         raise ValueError("the initial deflection and velocity are both zero: nothing moves "
                          "(give a nonzero deflection, velocity, f0 or fdot0)")
     try:
@@ -93,18 +91,12 @@ def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     t = comparison.t
     # the evenly spaced times, as compare merged them (within 1e-9 t_end of the even grid)
-    rows = _nearest(t, np.linspace(0.0, case.t_end, points))
+    rows = nearest_index(t, np.linspace(0.0, case.t_end, points))
     has_bessel = comparison.exact is None
     bessel = uncoupled(case, t, form="bessel", library="scipy") if has_bessel else None
     return Report(case=case, t=t, rows=rows, numerical=comparison.numerical,
                   comparison=comparison, bessel=bessel, closed_form="", method=method, rtol=rtol,
                   warnings=messages)
-
-
-def _nearest(t, targets):
-    """The index of the time of ``t`` (sorted) nearest to each of ``targets``."""
-    index = np.clip(np.searchsorted(t, targets), 1, len(t) - 1)
-    return np.where(np.abs(t[index - 1] - targets) <= np.abs(t[index] - targets), index - 1, index)
 
 
 def table(report):
@@ -156,8 +148,9 @@ def summary(report):
                     f"{100 * error:>12.3g} %")
         lines.append(row)
     lines.append("")
-    lines += _growth(report)
-    lines += _checks(report, omega)
+    amplitude = modal_amplitude(case, numerical)
+    lines += _growth(report, amplitude)
+    lines += _checks(report, omega, amplitude)
     lines.append("")
     lines += _validity(report, nu, z)
     return "\n".join(_wrap(line) for line in lines) + "\n"
@@ -170,11 +163,11 @@ def _wrap(line, width=90):
     return "\n".join(textwrap.wrap(line, width, subsequent_indent="  ", break_on_hyphens=False))
 
 
-def _growth(report):
-    """Amplitude growth of the mode that starts largest, against the paper's law, and whether
-    the adiabatic amplitude that measures it means anything here."""
+def _growth(report, amplitude):
+    """Amplitude growth of the mode that starts largest (``amplitude``: the ModalAmplitude of the
+    numerical solution), against the paper's law, and whether that adiabatic amplitude means
+    anything here."""
     case, numerical = report.case, report.numerical
-    amplitude = modal_amplitude(case, numerical)
     mode = int(np.argmax(amplitude.deflection[:, 0]))
     a = amplitude.deflection[mode]
     L = numerical.length
@@ -195,9 +188,10 @@ def _growth(report):
     return lines
 
 
-def _checks(report, omega):
+def _checks(report, omega, amplitude):
     """The peak deflection against the length (linear theory), the modes excited by coupling,
-    and whether the CSV's times resolve the fastest mode."""
+    and whether the CSV's times resolve the fastest mode (``omega``: the frequencies at the start
+    and end; ``amplitude``: the ModalAmplitude of the numerical solution)."""
     case, numerical = report.case, report.numerical
     u = np.abs(numerical.deflection)
     k = int(u.argmax())
@@ -207,13 +201,13 @@ def _checks(report, omega):
     if ratio > LARGE_DEFLECTION:
         lines.append(f"caution: the deflection reaches {ratio:.3g} of the length; the paper's "
                      f"linear theory assumes deflections small against it")
-    share = modal_amplitude(case, numerical).deflection.max(axis=1)
-    at_rest = np.flatnonzero((case.f0 == 0) & (case.fdot0 == 0) & (share > 0.01 * u.max()))
+    share = amplitude.deflection.max(axis=1)
+    at_rest = np.flatnonzero(~case.started & (share > 0.01 * u.max()))
     for i in at_rest:
         lines.append(f"mode {i + 1} starts at rest but the coupling excites it to "
                      f"{share[i]:.4g} m at the {_where(case)} ({100 * share[i] / u.max():.3g} % "
                      f"of the peak)")
-    moving = (case.f0 != 0) | (case.fdot0 != 0) | (share > 0.01 * u.max())
+    moving = case.started | (share > 0.01 * u.max())
     fastest = float(omega[moving].max())
     per_period = 2 * np.pi / (fastest * case.t_end / (len(report.rows) - 1))
     if per_period < 10:
@@ -242,7 +236,7 @@ def _validity(report, nu, z):
                          f"{100 * np.abs(values - exact).max() / comparison.peak:.3g} % of the "
                          f"peak deflection")
         return lines
-    started = (report.case.f0 != 0) | (report.case.fdot0 != 0)
+    started = report.case.started
     smallest = np.where(started, z.min(axis=1), np.inf)
     i = int(np.argmin(smallest))
     k = int(np.argmin(z[i]))

@@ -34,12 +34,12 @@ def nonzero(name, value, meaning):
     return value
 
 
-def count(name, value, upper):
-    """Return ``value`` as an int, or raise unless it is an integer in [1, upper]."""
+def count(name, value, upper, lower=1):
+    """Return ``value`` as an int, or raise unless it is an integer in [lower, upper]."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name} must be an integer in [1, {upper}], got {value!r}")
-    if not 1 <= value <= upper:
-        raise ValueError(f"{name} must be an integer in [1, {upper}], got {value}")
+        raise ValueError(f"{name} must be an integer in [{lower}, {upper}], got {value!r}")
+    if not lower <= value <= upper:
+        raise ValueError(f"{name} must be an integer in [{lower}, {upper}], got {value}")
     return int(value)
 
 
