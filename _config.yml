@@ -45,6 +45,9 @@ sphinx:
     paper_numbers: book/_ext     # no Sphinx figure numbers: the book's numbers are the paper's
     build_record: book/_ext      # sources digest, commit, date and versions (book/reproduce.md)
   config:
+    # Markdown that cells display (tables built with IPython's Markdown) is parsed as MyST, with
+    # its tables and math; myst-nb's default, CommonMark, prints a table's pipes as text.
+    nb_render_markdown_format: myst
     html_context:
       # pydata-sphinx-theme reads the colour mode from local storage, falling back to this
       # template variable; left empty, a fresh browser profile logs "Got invalid theme mode: .".

@@ -276,6 +276,16 @@ def test_no_cdn_scripts(html):
         assert not remote, f"{path.name} loads a remote script"
 
 
+def test_tables_render_as_tables(html):
+    """A Markdown table a cell displays is a table, not a paragraph of pipes (myst-nb parses
+    displayed Markdown as CommonMark, without tables, unless told MyST: _config.yml)."""
+    printed = []
+    for path in _pages(html):
+        for match in re.finditer(r"<p>\|([^<]{0,60})", path.read_text(encoding="utf-8")):
+            printed.append(f"{path.relative_to(html)}: |{match.group(1)}")
+    _report(printed, "tables printed as text")
+
+
 def test_download_button_works(visited):
     """The download button offers the page's source, which exists, and a PDF print that prints."""
     problems = []
