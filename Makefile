@@ -1,19 +1,31 @@
 # `make book` builds the HTML book; `make test` runs every check. Both create .venv when missing.
+# Override the interpreter or the browser: make test PYTHON=/opt/py311/bin/python3 CHROMIUM=/path
 PYTHON ?= python3.11
+CHROMIUM ?= /usr/bin/chromium
 VENV := .venv
 BIN := $(VENV)/bin
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
-.PHONY: book test unit notebooks book-from-outputs browser benchmark validate clean
+.PHONY: book test test-without-browser python chromium unit notebooks book-from-outputs browser \
+	portability benchmark validate clean
 
-# The matrices are small (at most 40 x 40): BLAS threads only add overhead and contention.
-export OPENBLAS_NUM_THREADS ?= 1
-export OMP_NUM_THREADS ?= 1
+# Nothing here sets a BLAS variable: the pages and tests pass with any kernel and thread count
+# (make portability), and the package limits BLAS threads itself where that is faster.
+
+# What the targets need that pip cannot install, checked in the first second, one line each.
+python:
+	@test -x $(BIN)/python || command -v $(PYTHON) >/dev/null || \
+	  { echo "make: needs Python 3.11 as '$(PYTHON)' (or make ... PYTHON=/path/to/python3.11)"; exit 1; }
+	@test -x $(BIN)/python || $(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' || \
+	  { echo "make: '$(PYTHON)' is not Python 3.11 (make ... PYTHON=/path/to/python3.11)"; exit 1; }
+chromium:
+	@test -x $(CHROMIUM) || { echo "make: the browser check needs Chromium at $(CHROMIUM): \
+	apt-get install chromium, or make test CHROMIUM=/path, or make test-without-browser"; exit 1; }
 
 PACKAGE := $(sort $(wildcard src/appendage/*.py)) environment.txt
 
-$(BIN)/.installed: environment.txt pyproject.toml
+$(BIN)/.installed: environment.txt pyproject.toml | python
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip==26.3
 	$(BIN)/python -m pip install --quiet -r environment.txt
@@ -45,10 +57,19 @@ book-from-outputs: $(BIN)/.installed
 	$(BIN)/jupyter-book build . --config .config-test.yml -W -n --keep-going
 	rm -f .config-test.yml
 
-browser: $(BIN)/.installed
-	APPENDAGE_REQUIRE_BUILD=1 $(BIN)/python -m pytest tests -m browser
+browser: chromium $(BIN)/.installed
+	APPENDAGE_REQUIRE_BUILD=1 APPENDAGE_CHROMIUM=$(CHROMIUM) $(BIN)/python -m pytest tests -m browser
 
-test: unit notebooks book-from-outputs browser
+test: chromium unit notebooks book-from-outputs browser
+
+# Everything but the browser check, for a machine without Chromium.
+test-without-browser: unit notebooks book-from-outputs
+
+# The unit tests and strict nbval under other BLAS kernels and thread counts, in a plain
+# environment (tests/portability.sh; .ci/run runs it after make test).
+PORTABILITY ?= Katmai:1 Nehalem:2 Sandybridge:1
+portability: $(BIN)/.installed
+	tests/portability.sh $(BIN)/python $(PORTABILITY)
 
 benchmark: $(BIN)/.installed
 	$(BIN)/python benchmarks/integrators.py

@@ -40,7 +40,8 @@ Which build is checked: `_build/html`, only if it is current, i.e. the sources d
 `_config.yml`, `_toc.yml`). Otherwise, or without a build or Chromium, the tests skip and say what
 to run; with `APPENDAGE_REQUIRE_BUILD=1` (as `make test` runs them, right after building) a skip
 is a failure. `APPENDAGE_BOOK_HTML=DIR` checks the build in DIR as it is, whatever its sources
-(e.g. an old commit's build in a git worktree). Needs Debian's Chromium at /usr/bin/chromium.
+(e.g. an old commit's build in a git worktree). Needs Debian's Chromium at /usr/bin/chromium, or
+wherever `APPENDAGE_CHROMIUM` points (`make test CHROMIUM=...` sets it).
 """
 
 import importlib.util
@@ -58,7 +59,7 @@ import pytest
 pytestmark = pytest.mark.browser
 
 ROOT = Path(__file__).resolve().parents[1]
-CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM = Path(os.environ.get("APPENDAGE_CHROMIUM", "/usr/bin/chromium"))   # make CHROMIUM=...
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
         "--disable-component-update", "--no-first-run", "--disable-sync", "--disable-quic"]
 WIDE, NARROW = 1400, 400
@@ -189,7 +190,8 @@ def _pages(html):
 def visited(html):
     """Open every page once at 1400 px, then at 400 px; return {page: status}."""
     if not CHROMIUM.exists():
-        _unusable(f"{CHROMIUM} is missing: `apt-get install chromium` (.ci/run does this)")
+        _unusable(f"{CHROMIUM} is missing: `apt-get install chromium` (.ci/run does this), "
+                  "or point APPENDAGE_CHROMIUM at a Chromium")
     playwright = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
 
     results = {}

@@ -406,6 +406,21 @@ def sci(x, digits=1):
     return text.replace("-", "−", 1) if text.startswith("-") else text
 
 
+def below(x, bound, unit="", prose=False):
+    """A quantity ``x`` at round-off level, or set by an adaptive controller, stated as a bound
+    fixed in the page's code rather than printed with digits that vary between machines: '< 1e-11'
+    (with ``unit``), or in prose 'less than 10⁻¹¹'. Raises AssertionError unless x < ``bound``."""
+    x, bound = float(x), float(bound)
+    if not x < bound:
+        raise AssertionError(f"{x:.3g} is not below the bound {bound:g} the page states")
+    if prose:
+        text = "less than " + (sci(bound, 0) if bound < 1e-3 or bound >= 1e4 else f"{bound:g}")
+        return text.replace("1 × 10", "10")
+    mantissa, exponent = f"{bound:.0e}".split("e")
+    text = f"{mantissa}e{int(exponent)}" if bound < 1e-3 or bound >= 1e4 else f"{bound:g}"
+    return f"< {text}" + (f" {unit}" if unit else "")
+
+
 def percent(fraction, digits=1):
     """A fraction as a percentage for prose: 0.0354 as '3.5 %'."""
     return f"{100 * float(fraction):.{digits}f} %".replace("-", "−")
