@@ -12,8 +12,11 @@ from appendage.comparison import compare, first_time_above
 from appendage.figures import (
     DPI,
     PAPER_FIGURE,
+    above,
+    below,
     dense_bins,
     differences_figure,
+    moment,
     paper_figure,
     percent,
     save_figure,
@@ -146,6 +149,20 @@ def test_numbers_are_formatted_for_people():
     assert percent(0.03541) == "3.5 %" and percent(-0.25, 0) == "−25 %"
 
 
+def test_bounds_state_the_bound_and_refuse_a_value_beyond_it():
+    # what a page prints for a round-off-level or adaptive quantity depends on the bound
+    # alone, never on the value's digits
+    assert below(4.3e-12, 1e-10) == below(1.1e-12, 1e-10) == "< 1e-10"
+    assert below(3e-12, 1e-11, prose=True) == "less than 10⁻¹¹"
+    assert below(2e-9, 3e-8, unit="m") == "< 3e-8 m"
+    assert below(186, 250) == "< 250" and above(28547, 20_000, prose=True) == "more than 20,000"
+    assert above(362, 300) == "> 300" and below(1.32, 1.5, prose=True) == "less than 1.5"
+    for bad in (lambda: below(1e-10, 1e-10), lambda: below(float("nan"), 1.0),
+                lambda: above(299, 300)):
+        with pytest.raises(AssertionError, match="bound"):
+            bad()
+
+
 def test_every_paper_case_has_a_figure_number():
     assert sorted(PAPER_FIGURE) == sorted(ap.CASE_NAMES)
     assert sorted(PAPER_FIGURE.values()) == [2, 3, 4, 5]
@@ -189,3 +206,10 @@ def test_the_figures_command_writes_every_format(tmp_path, capsys):
     assert [line.split(":")[2].strip() for line in notes] == ["Fig. 3", "Fig. 5"], notes
     assert "mode 3" in notes[0] and "mode 1" not in notes[0] and "mode 1" in notes[1]
     assert all((tmp_path / p).stat().st_size > 10_000 for p in written)
+
+
+def test_a_moment_names_the_time_and_the_length_there():
+    # the uniform law: L(243 s) = 2 + 0.25 x 243 = 62.75 m, printed to the metre
+    schedule = ap.paper_case("uniform").schedule
+    assert moment(243.0, schedule) == "243 s (L = 63 m)"
+    assert moment(53.25, digits=1) == "53.2 s" and moment(None, schedule) == "never"

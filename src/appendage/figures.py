@@ -410,15 +410,28 @@ def below(x, bound, unit="", prose=False):
     """A quantity ``x`` at round-off level, or set by an adaptive controller, stated as a bound
     fixed in the page's code rather than printed with digits that vary between machines: '< 1e-11'
     (with ``unit``), or in prose 'less than 10⁻¹¹'. Raises AssertionError unless x < ``bound``."""
-    x, bound = float(x), float(bound)
-    if not x < bound:
-        raise AssertionError(f"{x:.3g} is not below the bound {bound:g} the page states")
+    if not float(x) < float(bound):
+        raise AssertionError(f"{float(x):.3g} is not below the bound {float(bound):g} stated")
+    return _bound("<", "less than", bound, unit, prose)
+
+
+def above(x, bound, unit="", prose=False):
+    """As ``below``, for a lower bound: '> 300', or in prose 'more than 300'. Raises
+    AssertionError unless x > ``bound``."""
+    if not float(x) > float(bound):
+        raise AssertionError(f"{float(x):.3g} is not above the bound {float(bound):g} stated")
+    return _bound(">", "more than", bound, unit, prose)
+
+
+def _bound(symbol, words, bound, unit, prose):
+    bound = float(bound)
+    small_or_large = bound < 1e-3 or bound >= 1e5
     if prose:
-        text = "less than " + (sci(bound, 0) if bound < 1e-3 or bound >= 1e4 else f"{bound:g}")
-        return text.replace("1 × 10", "10")
+        text = (sci(bound, 0).replace("1 × 10", "10") if small_or_large else f"{bound:,g}")
+        return f"{words} {text}" + (f" {unit}" if unit else "")
     mantissa, exponent = f"{bound:.0e}".split("e")
-    text = f"{mantissa}e{int(exponent)}" if bound < 1e-3 or bound >= 1e4 else f"{bound:g}"
-    return f"< {text}" + (f" {unit}" if unit else "")
+    text = f"{mantissa}e{int(exponent)}" if small_or_large else f"{bound:g}"
+    return f"{symbol} {text}" + (f" {unit}" if unit else "")
 
 
 def percent(fraction, digits=1):
@@ -429,3 +442,12 @@ def percent(fraction, digits=1):
 def number(x, digits=2):
     """A signed decimal for prose, with a true minus sign: -0.25 as '−0.25'."""
     return f"{float(x):.{digits}f}".replace("-", "−")
+
+
+def moment(time, schedule=None, digits=0):
+    """A time (s) for a table or prose, with the length there if ``schedule`` is given:
+    '243 s (L = 63 m)'; None (an error that never crosses a level) is 'never'."""
+    if time is None:
+        return "never"
+    text = f"{time:.{digits}f} s"
+    return text if schedule is None else f"{text} (L = {float(schedule.length(time)):.0f} m)"
