@@ -11,7 +11,7 @@ import pytest
 from scipy import special
 
 import appendage as ap
-from appendage.envelopes import fit_exponent, modal_amplitude, peak_envelope
+from appendage.envelopes import fit_exponent, log_length_times, modal_amplitude, peak_envelope
 
 BEAM = ap.Beam(3798.0, 0.599)                 # Table 1
 TETHER = ap.Tether(550.0, 8.3e-3, 1.16e-3)    # Tables 1 and 2
@@ -287,3 +287,18 @@ def test_cycle_means_of_a_sine_about_its_offset():
     assert np.allclose(cycle_t, np.arange(10) + 0.5, atol=2e-3)
     assert not inside[t >= 10].any()
     assert len(cycle_means(t, t, t, min_points=1000)[0]) == 0
+
+
+@pytest.mark.parametrize("name", ["uniform", "exponential", "tether"])
+def test_log_length_times_invert_the_length_law(name):
+    # reference: the closed-form inverse of Eqs. 9 and 17, t = (L - L0)/V and ln(L/L0)/b
+    case = ap.paper_case(name)
+    times = log_length_times(case, 101)
+    s = case.schedule
+    lengths = np.geomspace(float(s.length(0.0)), float(s.length(case.t_end)), 101)
+    exact = ((lengths - s.L0) / s.V if name == "uniform"
+             else np.log(lengths / s.L0) / s.rate_constant)
+    exact[-1] = case.t_end  # L(t_end) rounds; the grid ends at t_end by construction
+    assert np.abs(times - exact).max() < 1e-6 * case.t_end
+    with pytest.raises(ValueError, match="samples must be at least 2"):
+        log_length_times(case, 1)

@@ -6,7 +6,8 @@ the power of L that fits an amplitude, ``peak_envelope`` the local maxima of a d
 second estimate that needs no model of the modes). ``modal_oscillation`` gives each mode's
 amplitude and accumulated phase with the frequency of the case's own model, switches included
 (``modal_frequency``), to split the difference of two models into amplitude and phase;
-``phase_times`` a time grid evenly spaced in a mode's phase.
+``phase_times`` a time grid evenly spaced in a mode's phase, ``log_length_times`` one evenly
+spaced in ln L.
 """
 
 from dataclasses import dataclass
@@ -202,6 +203,27 @@ def modal_oscillation(case, solution):
                             length=np.asarray(solution.length, dtype=float), omega=omega,
                             amplitude=np.hypot(f, fdot / omega),
                             phase=np.unwrap(np.arctan2(-fdot / omega, f), axis=1))
+
+def log_length_times(case, samples, fine=200_001):
+    """``samples`` times in [0, t_end] (first 0, last t_end) at which ln L(t) is evenly spaced:
+    the grid on which the amplitude laws, powers of L, are fitted. L(t) is tabulated at ``fine``
+    times evenly spaced in t and inverted by interpolation (L is monotonic under every length
+    law). Returns the times (s), a 1-D array of ``samples`` entries."""
+    if not isinstance(case, Case):
+        raise ValueError(f"case must be an appendage Case, got {case!r}")
+    samples = validation.count("samples", samples, 10**8)
+    if samples < 2:
+        raise ValueError(f"samples must be at least 2, got {samples}")
+    fine = validation.count("fine", fine, 10**8)
+    if fine < 3:
+        raise ValueError(f"fine must be at least 3, got {fine}")
+    t = np.linspace(0.0, case.t_end, fine)
+    length = case.schedule.length(t)
+    order = np.argsort(length)
+    times = np.interp(np.geomspace(length[0], length[-1], samples), length[order], t[order])
+    times[0], times[-1] = 0.0, case.t_end
+    return times
+
 
 def phase_times(case, samples, mode=1, fine=200_001):
     """``samples`` times in [0, t_end] (first 0, last t_end) at which the bare phase of ``mode``,

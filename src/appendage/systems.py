@@ -2,12 +2,53 @@
 with switches that keep what the paper drops (all off: the paper's model)."""
 
 from dataclasses import dataclass
+from typing import ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
 from . import validation
 from .matrices import beam_axial_matrix, beam_matrices, tether_matrices, tether_tension_matrices
+from .schedules import Exponential, SquareLinear, Uniform
 from .shapes import cantilever_roots, cantilever_shape, string_shape
+
+
+@runtime_checkable
+class System(Protocol):
+    """What the solvers, figures and reports ask of an appendage: ``Beam`` and ``Tether``
+    implement it, so no module needs a class's name.
+
+    Facts (class attributes): ``observed_xi`` and ``observed_point`` (where and what
+    ``Solution.deflection`` is), ``length_exponent`` (e in u = L^e Σ f_i φ_i), the paper's
+    ``amplitude_exponent`` and its name ``amplitude_law``, the coupled ``equation_of_motion``'s
+    number, and ``closed_forms``: for each length law with an uncoupled closed form, the numbers of
+    its exact and approximate (large-argument) equations.
+
+    Behaviour: ``matrices(n)``, ``stiffness_law(n)``, ``stiffness(L, n)``,
+    ``coefficients(n, schedule)``, ``axial_force_terms(n)``, ``displacement(f, L, xi)``,
+    ``is_paper_model``."""
+
+    observed_xi: ClassVar[float]
+    observed_point: ClassVar[str]
+    length_exponent: ClassVar[float]
+    amplitude_exponent: ClassVar[float]
+    amplitude_law: ClassVar[str]
+    equation_of_motion: ClassVar[str]
+    closed_forms: ClassVar[dict]
+
+    @property
+    def is_paper_model(self) -> bool: ...
+
+    def matrices(self, n): ...
+
+    def stiffness_law(self, n): ...
+
+    def stiffness(self, L, n): ...
+
+    def coefficients(self, n, schedule): ...
+
+    def axial_force_terms(self, n): ...
+
+    def displacement(self, f, L, xi): ...
 
 
 def _switch(name, value):
@@ -59,11 +100,24 @@ class Beam:
     m: float
     axial_inertia: bool = False
 
-    observed_xi = 1.0
+    observed_xi: ClassVar[float] = 1.0
     """Where ``Solution.deflection`` is taken: the tip, ξ = y/L = 1."""
 
-    length_exponent = -0.5
+    observed_point: ClassVar[str] = "tip deflection u(L, t)"
+
+    length_exponent: ClassVar[float] = -0.5
     """e in u = L^e Σ f_i φ̂_i(ξ) (Eq. 5a): f_i is in m^(1 - e) = m^(3/2)."""
+
+    amplitude_exponent: ClassVar[float] = 0.5
+    """The paper's law for the tip amplitude, ∝ L^(1/2) (Eqs. 16b, 22b, 32)."""
+
+    amplitude_law: ClassVar[str] = "L^(1/2)"
+
+    equation_of_motion: ClassVar[str] = "7"
+
+    closed_forms: ClassVar[dict] = {Uniform: ("15", "16b"), Exponential: ("21", "22b"),
+                                    SquareLinear: ("31", "32")}
+    """(exact uncoupled, approximate deflection) equation numbers by length law."""
 
     def __post_init__(self):
         object.__setattr__(self, "EI", validation.positive("EI", self.EI))
@@ -131,11 +185,23 @@ class Tether:
     tether_weight: bool = False
     axial_inertia: bool = False
 
-    observed_xi = 0.5
+    observed_xi: ClassVar[float] = 0.5
     """Where ``Solution.deflection`` is taken: the midpoint, ξ = y/L = 1/2."""
 
-    length_exponent = 0.0
+    observed_point: ClassVar[str] = "midpoint deflection u(L/2, t)"
+
+    length_exponent: ClassVar[float] = 0.0
     """e in u = L^e Σ f_i φ_i(ξ) (Eq. 34a): f_i is in m."""
+
+    amplitude_exponent: ClassVar[float] = -0.25
+    """The paper's law for the midpoint amplitude, ∝ L^(-1/4) (Eq. 43)."""
+
+    amplitude_law: ClassVar[str] = "L^(-1/4)"
+
+    equation_of_motion: ClassVar[str] = "35"
+
+    closed_forms: ClassVar[dict] = {Exponential: ("41", "43")}
+    """(exact uncoupled, approximate deflection) equation numbers by length law."""
 
     def __post_init__(self):
         object.__setattr__(self, "ms", validation.positive("ms", self.ms))
