@@ -10,6 +10,9 @@ import pytest
 import appendage as ap
 from appendage.studies.accuracy import cross_checks, error_summary, error_table
 
+# the tether's asymptotic form is outside its range early in the run (the tether page says so)
+pytestmark = pytest.mark.filterwarnings("ignore::appendage.AsymptoticValidityWarning")
+
 
 def _comparison(errors, peak):
     t = np.linspace(0.0, 10.0, 11)
