@@ -75,9 +75,9 @@ def test_needed_hand_examples():
 
 
 def test_entry_is_a_bound_under_the_floor():
-    """Under 1e-5 the entry is the bound '< 1e-05'; above it, two significant digits."""
-    assert entry(9.9e-6) == "< 1e-05"
-    assert entry(1.04e-5) == "1.0e-05" and entry(0.0214) == "2.1e-02"
+    """Under 1e-4 the entry is the bound '< 1e-04'; above it, one significant digit."""
+    assert entry(9.9e-5) == "< 1e-04"
+    assert entry(1.04e-4) == "1e-04" and entry(0.0214) == "2e-02"
 
 
 def deflection(u):
@@ -90,7 +90,7 @@ def deflection(u):
 def hand_study():
     """``study`` of hand-made runs: the uniform case (its fullest model is the paper's, one
     entry) and the tether (two), u_ref = (0, 4, -2) and u_n = u_ref + (0, e_n, 0)."""
-    errors = {3: 0.02, 4: 0.006, 6: 1.5e-3, 8: 5e-4, 10: 3e-6}
+    errors = {3: 0.02, 4: 0.006, 6: 1.4e-3, 8: 5e-4, 10: 3e-6}
     solutions = {}
     for name, label in (("uniform", "paper"), ("tether", "paper"), ("tether", "all")):
         solutions[name, label, 20] = deflection([0.0, 4.0, -2.0])
@@ -104,23 +104,23 @@ def hand_study():
 def test_study_and_tables_hand_example(hand_study):
     """Reference: u_n - u_ref = 4 e_n at the peak 4, so the largest difference is e_n (to the
     round-off of 4 + 4 e_n - 4, a machine epsilon), the end's 0; the tables print the entries
-    (a bound under 1e-5), the n for 1 % and 0.1 %, and u_ref(t_end) signed."""
+    (a bound under 1e-4), the n for 1 % and 0.1 %, and u_ref(t_end) signed."""
     assert list(hand_study) == [("uniform", "paper"), ("tether", "paper"), ("tether", "all")]
     s = hand_study["tether", "all"]
-    np.testing.assert_allclose(s.largest, [0.02, 0.006, 1.5e-3, 5e-4, 3e-6], rtol=0,
+    np.testing.assert_allclose(s.largest, [0.02, 0.006, 1.4e-3, 5e-4, 3e-6], rtol=0,
                                atol=1e-15)
     assert s.end == [0.0] * 5 and s.u_end == -2.0 and s.need == [4, 8]
     largest, end = tables(hand_study)
     rows = largest.data.splitlines()
     assert rows[0] == ("| case | model | n = 3 | n = 4 | n = 6 | n = 8 | n = 10 | n for 1 % "
                        "| n for 0.1 % |")
-    assert rows[2] == ("| uniform | both (identical) | 2.0e-02 | 6.0e-03 | 1.5e-03 | 5.0e-04 "
-                       "| < 1e-05 | 4 | 8 |")
+    assert rows[2] == ("| uniform | both (identical) | 2e-02 | 6e-03 | 1e-03 | 5e-04 "
+                       "| < 1e-04 | 4 | 8 |")
     assert rows[4].startswith("| tether | fullest |")
     with pytest.raises(ValueError, match="times"):
         truncation.errors({3: deflection([0.0, 1.0])}, deflection([0.0, 4.0, -2.0]))
-    assert end.data.splitlines()[3] == ("| tether | paper's | −2.000000 | < 1e-05 | < 1e-05 "
-                                        "| < 1e-05 | < 1e-05 | < 1e-05 |")
+    assert end.data.splitlines()[3] == ("| tether | paper's | −2.0000 | < 1e-04 | < 1e-04 "
+                                        "| < 1e-04 | < 1e-04 | < 1e-04 |")
 
 
 def test_figure_draws_each_model(hand_study):

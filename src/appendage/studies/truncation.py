@@ -31,9 +31,11 @@ REFERENCE = MAX_INTEGRATED_MODES
 LEVELS = (1e-2, 1e-3)
 """The levels (fractions of the peak) for which ``needed`` is reported."""
 
-FLOOR = 1e-5
-"""Differences under this are shown as a bound (``entry``): ten times the integrator's error on
-these cases at rtol 1e-7."""
+FLOOR = 1e-4
+"""Differences under this are shown as a bound (``entry``), those above it to one significant
+digit: at rtol 1e-7 a change of CPU, BLAS kernel or thread count moves them by up to 6e-8 of the
+peak (the integrator's step-size decisions; measured under make portability's configurations),
+so the digits shown are more than a thousand times their variation."""
 
 
 def needed(values, level, modes=MODES):
@@ -47,8 +49,8 @@ def needed(values, level, modes=MODES):
 
 
 def entry(x, floor=FLOOR):
-    """A difference for the tables: '< 1e-05' under ``floor``, else two significant digits."""
-    return f"< {floor:.0e}" if x < floor else f"{x:.1e}"
+    """A difference for the tables: '< 1e-04' under ``floor``, else one significant digit."""
+    return f"< {floor:.0e}" if x < floor else f"{x:.0e}"
 
 
 @dataclass(frozen=True)
@@ -106,7 +108,7 @@ def tables(result, reference=REFERENCE):
     for (name, label), s in result.items():
         largest.append([LABELS[name], _model(name, label), *(entry(x) for x in s.largest),
                         *(str(k) for k in s.need)])
-        end.append([LABELS[name], _model(name, label), signed(s.u_end, 6),
+        end.append([LABELS[name], _model(name, label), signed(s.u_end, 4),
                     *(entry(x) for x in s.end)])
     columns = [f"n = {n}" for n in modes]
     return (markdown_table(["case", "model", *columns, "n for 1 %", "n for 0.1 %"], largest),
