@@ -1,4 +1,5 @@
-# `make book` builds the HTML book; `make test` runs every check. Both create .venv when missing.
+# `make book` builds the HTML book; `make test` runs every check, `make lint` first. Both create
+# .venv when missing.
 # Override the interpreter or the browser: make test PYTHON=/opt/py311/bin/python3 CHROMIUM=/path
 PYTHON ?= python3.11
 CHROMIUM ?= /usr/bin/chromium
@@ -7,8 +8,8 @@ BIN := $(VENV)/bin
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
-.PHONY: book test test-without-browser python chromium unit notebooks book-from-outputs browser \
-	portability benchmark validate clean
+.PHONY: book test test-without-browser python chromium lint unit notebooks book-from-outputs \
+	browser portability benchmark validate clean
 
 # Nothing here sets a BLAS variable: the pages and tests pass with any kernel and thread count
 # (make portability), and the package limits BLAS threads itself where that is faster.
@@ -42,6 +43,11 @@ book: $(BIN)/.installed
 	rm -rf _build/html _build/.doctrees
 	$(BIN)/jupyter-book build . -W -n --keep-going
 
+# ruff over the package, the tests and the notebooks' code cells (pyproject.toml's [tool.ruff]:
+# E, F, W, I, B, UP, SIM at line length 100).
+lint: $(BIN)/.installed
+	$(BIN)/ruff check src tests book/*.ipynb
+
 unit: $(BIN)/.installed
 	$(BIN)/python -m pytest tests -m "not browser and not slow"
 
@@ -60,10 +66,10 @@ book-from-outputs: $(BIN)/.installed
 browser: chromium $(BIN)/.installed
 	APPENDAGE_REQUIRE_BUILD=1 APPENDAGE_CHROMIUM=$(CHROMIUM) $(BIN)/python -m pytest tests -m browser
 
-test: chromium unit notebooks book-from-outputs browser
+test: chromium lint unit notebooks book-from-outputs browser
 
 # Everything but the browser check, for a machine without Chromium.
-test-without-browser: unit notebooks book-from-outputs
+test-without-browser: lint unit notebooks book-from-outputs
 
 # The unit tests and strict nbval under other BLAS kernels and thread counts, in a plain
 # environment (tests/portability.sh; .ci/run runs it after make test).

@@ -1,11 +1,45 @@
-"""Independent mpmath references shared by the tests: cantilever roots of Eq. 6c and shape functions
-of Eqs. 6a, 6b (textbook cosh/sinh form) and 34b, written without using the package."""
+"""What the tests share: independent mpmath references (cantilever roots of Eq. 6c and shape
+functions of Eqs. 6a, 6b in the textbook cosh/sinh form and 34b, written without using the
+package; ``quad``), the relative error the solver tests measure, and the cases with a closed form.
+Fixtures are found by name; the plain helpers are imported (``from conftest import quad``)."""
 
 import math
 from functools import cache
 
 import mpmath
+import numpy as np
 import pytest
+
+import appendage as ap
+
+
+def quad(integrand):
+    """∫_0^1 integrand dξ by mpmath.quad, the interval split in 8 for the oscillating products."""
+    return mpmath.quad(integrand, mpmath.linspace(0, 1, 9))
+
+
+def relative_error(actual, reference):
+    """max_t |actual - reference| / max_t |reference|, per row (mode) of (n, len(t)) arrays."""
+    return np.abs(actual - reference).max(axis=-1) / np.abs(reference).max(axis=-1)
+
+
+_BEAM = ap.paper_case("uniform").system
+_TETHER = ap.paper_case("tether").system
+_BEAM_F0 = np.array([2e-1, 3e-2, 7e-3])
+
+RETRACTIONS = {
+    "beam uniform retraction": ap.Case(_BEAM, ap.Uniform(150, -0.25), _BEAM_F0,
+                                       [0.0, 0.1, -0.05], 500),
+    "beam exponential retraction": ap.Case(_BEAM, ap.Exponential(150, -7.29e-3), _BEAM_F0,
+                                           [0.0, 0.1, -0.05], 500),
+    "tether exponential deployment": ap.Case(_TETHER, ap.Exponential(3475.5, 3.5e-4),
+                                             [50.0, 10.0, 2.0], [0.0, 0.01, -0.01], 5000),
+}
+"""Cases with a closed form beyond the paper's: retractions of the beam, deployment of the
+tether."""
+
+CLOSED_FORM_CASES = {**{name: ap.paper_case(name) for name in ap.CASE_NAMES}, **RETRACTIONS}
+"""Every case whose uncoupled closed form the tests check: the paper's four and RETRACTIONS."""
 
 
 def _guard_digits(lam):

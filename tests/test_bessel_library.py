@@ -7,7 +7,7 @@ import pytest
 from scipy.special import jv, yv
 
 import appendage as ap
-from test_solutions import CLOSED_FORM_CASES
+from conftest import CLOSED_FORM_CASES
 
 BESSEL_CASES = {name: case for name, case in CLOSED_FORM_CASES.items()
                 if not isinstance(case.schedule, ap.SquareLinear)}
@@ -41,8 +41,8 @@ def test_scipy_bessel_against_mpmath(name):
 def test_uncoupled_by_both_libraries(name):
     case = BESSEL_CASES[name]
     t = np.linspace(0.0, case.t_end, 51)
-    exact = ap.uncoupled(case, t).deflection
-    fast = ap.uncoupled(case, t, library="scipy").deflection
+    exact = ap.uncoupled(case, t, library="mpmath").deflection
+    fast = ap.uncoupled(case, t).deflection   # scipy, the default
     assert np.abs(fast - exact).max() <= 1e-12 * np.abs(exact).max()
 
 

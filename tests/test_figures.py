@@ -11,7 +11,6 @@ from appendage.__main__ import main
 from appendage.comparison import compare, first_time_above
 from appendage.figures import (
     DPI,
-    PAPER_FIGURE,
     above,
     below,
     dense_bins,
@@ -163,11 +162,6 @@ def test_bounds_state_the_bound_and_refuse_a_value_beyond_it():
             bad()
 
 
-def test_every_paper_case_has_a_figure_number():
-    assert sorted(PAPER_FIGURE) == sorted(ap.CASE_NAMES)
-    assert sorted(PAPER_FIGURE.values()) == [2, 3, 4, 5]
-
-
 def test_command_line_rejects_a_directory_it_cannot_create(capsys):
     with pytest.raises(SystemExit) as exit_:
         main(["figures", "--out", "/proc/appendage-figures"])  # not even root can mkdir in /proc
@@ -213,3 +207,40 @@ def test_a_moment_names_the_time_and_the_length_there():
     schedule = ap.paper_case("uniform").schedule
     assert moment(243.0, schedule) == "243 s (L = 63 m)"
     assert moment(53.25, digits=1) == "53.2 s" and moment(None, schedule) == "never"
+
+
+def test_the_book_figures_need_no_closing():
+    """series_figure, validity_figure and case_figure return figures pyplot no longer manages:
+    a notebook shows them only where they are glued, and nothing is left open."""
+    import matplotlib.pyplot as plt
+
+    from appendage.figures import series_figure, validity_figure
+    from appendage.studies.validity import mode_ranges
+
+    before = plt.get_fignums()
+    series = series_figure({"DOP853": ([1, 2, 4], [400, 900, 4000]),
+                            "magnus": ([1, 2, 4], [300, 500, 550])},
+                           "number of modes n", "evaluations of (K, G)", xticks=[1, 2, 4])
+    marked = {"tether": mode_ranges(ap.paper_case("tether"), samples=21)}
+    validity = validity_figure(marked)
+    assert plt.get_fignums() == before
+    ax = series.axes[0]
+    assert [line.get_label() for line in ax.get_lines()] == ["DOP853", "magnus"]
+    assert ax.get_yscale() == "log" and list(ax.get_xticks()) == [1, 2, 4]
+    assert series.get_size_inches().tolist() == [6.4, 3.6] and series.dpi == DPI
+    segments = [line for line in validity.axes[0].get_lines() if len(line.get_xdata()) == 2]
+    assert len(segments) == 3, "one segment per mode"
+    assert [tuple(line.get_xdata()) for line in segments] == [(m.z_min, m.z_max)
+                                                               for m in marked["tether"]]
+    _texts_inside(series)
+    _texts_inside(validity)
+
+
+def test_case_figure_needs_no_closing(square_comparison):
+    import matplotlib.pyplot as plt
+
+    from appendage.figures import case_figure
+
+    before = plt.get_fignums()
+    fig = case_figure(square_comparison)
+    assert plt.get_fignums() == before and len(fig.axes) >= 2

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import appendage as ap
+from appendage.initial import deflection_rate
 
 BEAM = ap.Beam(500.0, 0.5)
 TETHER = ap.Tether(550.0, 8.3e-3, 1.16e-3)
@@ -118,6 +119,23 @@ def test_deflection_velocity_by_direct_integration(name, mp_cantilever, mp_strin
     per_mode = solution.length**system.length_exponent * solution.f * at_obs[:, None]
     np.testing.assert_allclose(rate_at_zero(per_mode, h), velocity * np.asarray(mix) / sum(mix),
                                rtol=0, atol=1e-6 * abs(velocity))
+
+
+@pytest.mark.parametrize("name", ap.CASE_NAMES)
+def test_deflection_rate_by_direct_integration(name):
+    """initial.deflection_rate of the paper's cases. Reference: the case integrated by DOP853
+    (rtol 1e-12) at t = k h, h = 1/200 of the fastest period, its observed deflection differentiated
+    at t = 0 by the 7-point stencil; and by hand, the paper's initial conditions (ḟ_i(0) = (V/L_i),
+    b, c/2L_i² times f_io for the beams, c/2 for the tether) start the observed point moving at
+    (L̇/2L) u for the beams (e = -1/2) and (c/2) u for the tether (e = 0)."""
+    case = ap.paper_case(name)
+    h = fastest_period(case.system, case.schedule, case.n) / 200
+    solution = integrate_tiny(case.system, case.schedule, case.f0, case.fdot0, h)
+    rate = deflection_rate(case)
+    assert math.isclose(rate, rate_at_zero(solution.deflection, h), rel_tol=1e-6)
+    u, L = solution.deflection[0], case.schedule.L0
+    by_hand = 3.5e-4 / 2 * u if name == "tether" else 0.5 * float(case.schedule.rate(0.0)) / L * u
+    assert math.isclose(rate, by_hand, rel_tol=1e-12)
 
 
 def test_deflection_velocity_at_rest_tip_of_deploying_beam():
@@ -326,7 +344,7 @@ def shape_ok(y):
     ({"deflection": float("nan")}, "deflection must be a finite"),
     ({"deflection": float("inf")}, "deflection must be a finite"),
     ({"velocity": float("-inf")}, "velocity must be a finite"),
-    ({"system": "beam"}, "system must be a Beam or a Tether"),
+    ({"system": "beam"}, "system must be a Beam, a Tether or another System"),
     ({"schedule": 2.0}, "schedule must be a Uniform"),
 ])
 def test_deflection_errors(kwargs, match):
@@ -357,7 +375,7 @@ def test_deflection_even_tether_mode_refused(mix, modes):
     ({"n": 2.5}, r"n must be an integer in \[1, 20\]"),
     ({"n": 3.0}, r"n must be an integer in \[1, 20\]"),
     ({"n": True}, r"n must be an integer in \[1, 20\]"),
-    ({"system": None}, "system must be a Beam or a Tether"),
+    ({"system": None}, "system must be a Beam, a Tether or another System"),
     ({"schedule": None}, "schedule must be a Uniform"),
 ])
 def test_shape_errors(kwargs, match):

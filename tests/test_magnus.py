@@ -135,7 +135,7 @@ def test_steps_do_not_grow_with_the_mode_number():
     mode 1) stays within 20 % of that at n = 3."""
     case = ap.paper_case("exponential")
     t = case.times(np.linspace(0.0, case.t_end, 101))
-    steps = [magnus.magnus(case, t, n, 1e-7)[2] for n in (3, 20)]
+    steps = [ap.integrate(case, t, n=n, method="magnus", rtol=1e-7).steps for n in (3, 20)]
     assert steps[1] <= 1.2 * steps[0]
 
 

@@ -5,14 +5,10 @@ import numpy as np
 import pytest
 
 import appendage as ap
+from conftest import quad
 
 # (n, i, j), 1-based: diagonal and off-diagonal entries, both orders of a pair.
 ENTRIES = [(8, 1, 1), (8, 8, 8), (8, 1, 8), (8, 8, 1), (8, 8, 3), (8, 3, 8), (4, 2, 3), (2, 2, 1)]
-
-
-def quad(integrand):
-    """∫_0^1 integrand dξ by mpmath.quad, the interval split in 8 for the oscillating products."""
-    return mpmath.quad(integrand, mpmath.linspace(0, 1, 9))
 
 
 def beam_entry(phi, i, j):

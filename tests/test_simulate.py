@@ -609,6 +609,21 @@ def test_a_progress_bar_is_drawn_on_a_terminal(tmp_path):
     assert "the asymptotic form holds" in _flat(stdout), "the summary goes to stdout"
 
 
+_MPMATH = ("import numpy as np, appendage as ap; case = ap.paper_case('uniform'); "
+           "ap.uncoupled(case, np.linspace(0, case.t_end, 101), library='mpmath', progress=True)")
+
+
+def test_mpmath_bessel_functions_draw_a_bar_on_a_terminal_only(tmp_path):
+    """uncoupled(..., library="mpmath", progress=True): a bar counting the points on a terminal,
+    nothing on a pipe (nor in a notebook, whose stderr is not a terminal)."""
+    terminal, _, code = _run_on_terminal([sys.executable, "-c", _MPMATH], tmp_path)
+    assert code == 0, terminal
+    assert "Bessel functions (mpmath)" in terminal and "%|" in terminal
+    piped = subprocess.run([sys.executable, "-c", _MPMATH], capture_output=True, text=True,
+                           check=True)
+    assert piped.stderr == ""
+
+
 # --- figures of any case ----------------------------------------------------------------------
 
 

@@ -9,26 +9,11 @@ import pytest
 from scipy.integrate import cumulative_trapezoid, solve_ivp
 
 import appendage as ap
+from conftest import CLOSED_FORM_CASES, relative_error
 
 BEAM = ap.paper_case("uniform").system
 TETHER = ap.paper_case("tether").system
 BEAM_F0 = np.array([2e-1, 3e-2, 7e-3])
-
-RETRACTIONS = {
-    "beam uniform retraction": ap.Case(BEAM, ap.Uniform(150, -0.25), BEAM_F0, [0.0, 0.1, -0.05],
-                                       500),
-    "beam exponential retraction": ap.Case(BEAM, ap.Exponential(150, -7.29e-3), BEAM_F0,
-                                           [0.0, 0.1, -0.05], 500),
-    "tether exponential deployment": ap.Case(TETHER, ap.Exponential(3475.5, 3.5e-4),
-                                             [50.0, 10.0, 2.0], [0.0, 0.01, -0.01], 5000),
-}
-CLOSED_FORM_CASES = {**{name: ap.paper_case(name) for name in ap.CASE_NAMES}, **RETRACTIONS}
-
-
-def relative_error(actual, reference):
-    """max_t |actual - reference| / max_t |reference|, per row (mode) of (n, len(t)) arrays."""
-    return np.abs(actual - reference).max(axis=-1) / np.abs(reference).max(axis=-1)
-
 
 def uncoupled_ode(case, t):
     """(f, ḟ) at times t by DOP853 (rtol 1e-13) on the uncoupled ODE written from the diagonals,
@@ -76,14 +61,16 @@ def uncoupled_ode(case, t):
     return states[:, 0].T, states[:, 1].T
 
 
+@pytest.mark.parametrize("library", ["mpmath", "scipy"])
 @pytest.mark.parametrize("name", CLOSED_FORM_CASES)
-def test_uncoupled_bessel_solves_uncoupled_ode(name):
+def test_uncoupled_bessel_solves_uncoupled_ode(name, library):
     """Reference: DOP853 (rtol 1e-13) on the uncoupled ODE built by the test from diag(A), diag(B)
     and system.stiffness (see ``uncoupled_ode``); 41 times over the whole run. Per mode, f and ḟ
-    agree to 1e-8 of their peak (measured ≤ 9e-10, the exponential beam's third mode)."""
+    agree to 1e-8 of their peak (measured ≤ 9e-10, the exponential beam's third mode), with
+    either library's Bessel functions."""
     case = CLOSED_FORM_CASES[name]
     t = np.linspace(0.0, case.t_end, 41)
-    solution = ap.uncoupled(case, t, form="bessel")
+    solution = ap.uncoupled(case, t, form="bessel", library=library)
     f, fdot = uncoupled_ode(case, t)
     assert np.all(relative_error(solution.f, f) < 1e-8)
     assert np.all(relative_error(solution.fdot, fdot) < 1e-8)
@@ -133,7 +120,7 @@ ASYMPTOTIC = {"uniform": (10.0, 5.6e-4, 2.0e-2), "exponential": (10.0, 1.8e-6, 1
 
 def asymptotic_error(case, lo, hi):
     t = np.linspace(lo, hi, 201)
-    bessel = ap.uncoupled(case, t, form="bessel").deflection
+    bessel = ap.uncoupled(case, t, form="bessel", library="mpmath").deflection
     with warnings.catch_warnings():  # the validity warning itself: test_asymptotics.py
         warnings.simplefilter("ignore", ap.AsymptoticValidityWarning)
         asymptotic = ap.uncoupled(case, t, form="asymptotic").deflection

@@ -163,8 +163,13 @@ def test_uncoupled_without_closed_form(schedule):
     """Reference: the paper's closed forms are for beams (uniform, exponential, square) and the
     exponentially moving tether only."""
     case = ap.Case(TETHER, schedule, [50.0], [0.0], 100)
-    with pytest.raises(ValueError, match=rf"no \w+ form for a {type(schedule).__name__} Tether"):
+    reason = f"the paper gives no closed form for a {schedule.law} tether"
+    with pytest.raises(ValueError, match=f"^{reason}"):
         ap.uncoupled(case, [0.0, 1.0])
+    form = ap.closed_form(case)
+    assert not form.available and form.reason.startswith(reason) and form.forms == ()
+    with pytest.raises(ValueError, match=f"^{reason}"):
+        form.solve([0.0, 1.0])
 
 
 @pytest.mark.parametrize(("kwargs", "message"), [

@@ -18,6 +18,7 @@ Schedules and systems
     SquareLinear           L² = L0² + c t (Eq. 23)
     Beam                   a cantilevered beam, EI (N m²), m (kg/m) (Eqs. 5-8)
     Tether                 a tether, ms (kg), rho (kg/m), Omega (rad/s) (Eqs. 33-36)
+    System                 what a system tells the solvers (Beam and Tether implement it)
 
 Cases and initial conditions
     Case                   system, schedule, modal initial conditions f0, fdot0, t_end (s)
@@ -30,10 +31,16 @@ Cases and initial conditions
 Solving
     integrate              the coupled Eq. 7 / Eq. 35, numerically (solve_ivp or "magnus")
     square_exact           Eq. 29, the exact coupled solution of the square-linear case
-    Solution               t (s), f, fdot, length (m), deflection (m) of a solved case
+    Solution               t (s), f, fdot, length (m), deflection (m) of a solved case, and the
+                           integrator's diagnostics (method, rtol, steps, evaluations, status)
+    IntegrationError       integrate failed; its solution holds the times reached
     simulate               a case solved every way it can be, as a Report (the simulate command)
+    Report                 what simulate returns
+    summary                a Report's text summary (what the simulate command prints)
+    write                  a Report written out: CSV, figure (PNG, SVG, PDF) and summary
 
 Closed forms and their validity
+    closed_form            which uncoupled closed form a case has (equations), or why none
     uncoupled              the paper's uncoupled Bessel (Eqs. 15, 21, 41) or asymptotic forms
     bessel_arguments       orders ν_i and arguments z_i(t) of those Bessel functions
     large_argument_error   ε(ν, z), the relative error of the large-argument form
@@ -43,27 +50,28 @@ Closed forms and their validity
 Comparisons (for figures)
     compare                one case solved every way the paper does, on the grids of Figs. 2-5
 
-Submodules: envelopes (amplitude envelopes and fitted exponents), figures (Figs. 2-5 drawn from
-``compare``'s Comparison); ``python -m appendage --help`` lists the command line. __version__ is
-the package's version.
+Submodules: paper (the paper's cases and its figures, ``paper.FIGURES``), envelopes (amplitude
+envelopes and fitted exponents), figures (Figs. 2-5 drawn from ``compare``'s Comparison), studies
+(the analysis behind the book's pages); ``python -m appendage --help`` lists the command line.
+__version__ is the package's version.
 """
 
 from importlib.metadata import PackageNotFoundError
 from importlib.metadata import version as _version
 
-from .analytical import bessel_arguments, uncoupled
+from .analytical import bessel_arguments, closed_form, uncoupled
 from .asymptotics import AsymptoticValidityWarning, large_argument_error, threshold_argument
 from .casefile import read_case
-from .cases import Case, Solution
+from .cases import Case, IntegrationError, Solution
 from .comparison import compare
 from .initial import modes_from_deflection, modes_from_shape
 from .matrices import beam_matrices, tether_matrices
 from .numerical import integrate, square_exact
 from .paper import CASE_NAMES, paper_case
-from .report import simulate
+from .report import Report, simulate, summary, write
 from .schedules import Exponential, SquareLinear, Uniform
 from .shapes import cantilever_roots, cantilever_shape, string_shape
-from .systems import Beam, Tether
+from .systems import Beam, System, Tether
 
 try:  # one source: the version in pyproject.toml, as installed (`pip install -e .`)
     __version__ = _version("appendage")
@@ -72,10 +80,10 @@ except PackageNotFoundError:  # imported from a source tree that was never insta
 
 __all__ = [
     "__version__",
-    "AsymptoticValidityWarning", "Beam", "CASE_NAMES", "Case", "Exponential", "Solution",
-    "SquareLinear", "Tether", "Uniform",
-    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "compare",
-    "integrate", "large_argument_error", "modes_from_deflection", "modes_from_shape",
-    "paper_case", "read_case", "simulate", "square_exact", "string_shape", "tether_matrices",
-    "threshold_argument", "uncoupled",
+    "AsymptoticValidityWarning", "Beam", "CASE_NAMES", "Case", "Exponential", "IntegrationError",
+    "Report", "Solution", "SquareLinear", "System", "Tether", "Uniform",
+    "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "closed_form",
+    "compare", "integrate", "large_argument_error", "modes_from_deflection", "modes_from_shape",
+    "paper_case", "read_case", "simulate", "square_exact", "string_shape", "summary",
+    "tether_matrices", "threshold_argument", "uncoupled", "write",
 ]

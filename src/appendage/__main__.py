@@ -84,18 +84,18 @@ def _figures(args):
 
     from .asymptotics import AsymptoticValidityWarning
     from .comparison import compare
-    from .figures import PAPER_FIGURE, paper_figure, save_figure
-    from .paper import paper_case
+    from .figures import paper_figure, save_figure
+    from .paper import FIGURES, paper_case
     from .progress import items_bar
 
-    for name, number in items_bar(True, list(PAPER_FIGURE.items()), "figures"):
+    for figure in items_bar(True, list(FIGURES.values()), "figures"):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", AsymptoticValidityWarning)
-            comparison = compare(paper_case(name), progress=True)
+            comparison = compare(paper_case(figure.case), progress=True)
         for warning in caught:
-            print(f"{PROG}: warning: Fig. {number}: {warning.message}", file=sys.stderr)
+            print(f"{PROG}: warning: Fig. {figure.number}: {warning.message}", file=sys.stderr)
         fig = paper_figure(comparison)
-        for path in save_figure(fig, args.out / f"fig{number}"):
+        for path in save_figure(fig, args.out / f"fig{figure.number}"):
             print(path)
         plt.close(fig)
 

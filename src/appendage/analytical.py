@@ -1,5 +1,6 @@
-"""The uncoupled closed forms of the paper: exact (Bessel functions through ``mpmath``) and
-asymptotic (large-argument), with their constants fitted to the case's initial conditions.
+"""The uncoupled closed forms of the paper: exact (Bessel functions, by scipy.special or mpmath)
+and asymptotic (large-argument), with their constants fitted to the case's initial conditions;
+``closed_form(case)`` says which the case has, or why it has none.
 
 Neglecting the coupling (off-diagonal A, B), each modal coordinate obeys a scalar ODE whose exact
 solution is a Bessel form f_i = P(t) [C_1 J_ν(z_i) + C_2 Y_ν(z_i)] with z_i = κ_i w(t):
@@ -35,7 +36,7 @@ E = ``beam_axial_matrix`` or the E of ``tether_tension_matrices``, E_ii = i²π�
 """
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import mpmath
 import numpy as np
@@ -49,8 +50,7 @@ from .asymptotics import (
     threshold_argument,
 )
 from .cases import Solution
-from .schedules import Exponential, SquareLinear, Uniform
-from .systems import Beam, Tether
+from .progress import count_bar
 
 FORMS = ("bessel", "asymptotic")
 
@@ -139,18 +139,105 @@ def _order(square, what):
     return np.sqrt(square)
 
 
-_BESSEL_FORMS = {(Beam, Uniform): _uniform_beam, (Beam, Exponential): _exponential_beam,
-                 (Tether, Exponential): _exponential_tether}
+@dataclass(frozen=True)
+class _SquareForm:
+    """Eq. 31: f_i = L A_i cos(2 ω_i ln L + Ψ_i), ω_i = (D_ii - 1/4)^(1/2) (n,)."""
+
+    omega: np.ndarray
 
 
-def _bessel_values(form, i, z, library):
+def _square_linear_beam(case, n):
+    """Eq. 31's ω_i = (D_ii - 1/4)^(1/2), D_ii = (EI/mc²) λ_i⁴ - B_ii/4, plus E_ii/4 with
+    ``axial_inertia`` (as in ``square_exact``)."""
+    _, B = case.system.matrices(n)
+    E, _, _ = case.system.axial_force_terms(n)
+    k, _ = case.system.stiffness_law(n)
+    D = k / case.schedule.c**2 - np.diag(B) / 4.0 + np.diag(E) / 4.0
+    if np.any(D <= 0.25):
+        raise ValueError(f"Eq. 31 oscillates only if D_ii > 1/4; got D_ii = {D.min():g}")
+    return _SquareForm(np.sqrt(D - 0.25))
+
+
+_FORMS = {"15": _uniform_beam, "21": _exponential_beam, "31": _square_linear_beam,
+          "41": _exponential_tether}
+"""The constants of each exact uncoupled form, by the paper's equation number (the systems'
+``closed_forms`` say which equation a case has)."""
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """The uncoupled closed form of a case, as ``closed_form`` finds it: ``available``; the paper's
+    equation numbers of the ``exact`` uncoupled solution and of the ``approximate`` deflection
+    (Eqs. 15 and 16b, 21 and 22b, 31 and 32, 41 and 43); ``bessel``, True if the exact form is a
+    Bessel form (Eqs. 15, 21, 41), False for the square-linear Eq. 31, which is elementary and
+    exact, so that it is both forms at once; and ``reason``, why there is none (empty if
+    available)."""
+
+    case: object = field(repr=False)
+    available: bool
+    exact: str | None = None
+    approximate: str | None = None
+    bessel: bool = False
+    reason: str = ""
+
+    @property
+    def forms(self):
+        """The ``form`` values ``solve`` and ``uncoupled`` accept for the case: returns
+        ("bessel", "asymptotic"), or () if there is no closed form."""
+        return FORMS if self.available else ()
+
+    def solve(self, t, form="bessel", library="scipy", progress=False):
+        """``uncoupled(case, t, form, library, progress)``: returns its ``Solution``; a ValueError
+        with ``reason`` if the case has no closed form."""
+        if not self.available:
+            raise ValueError(self.reason)
+        return uncoupled(self.case, t, form=form, library=library, progress=progress)
+
+
+def _constants(case):
+    """(equation numbers, constants of the exact form) of ``case``, or a ValueError saying why it
+    has none."""
+    equations = case.system.closed_forms.get(type(case.schedule))
+    if equations is None:
+        laws = " or ".join(law.law for law in case.system.closed_forms)
+        raise ValueError(f"the paper gives no closed form for a {case.schedule.law} "
+                         f"{case.system.kind} (for a {case.system.kind}, only under the {laws} "
+                         f"law); use integrate")
+    if equations[0] not in _FORMS:
+        raise ValueError(f"{case.system!r} declares Eq. {equations[0]}, which this module does "
+                         f"not implement (it has Eqs. {', '.join(_FORMS)}); use integrate")
+    return equations, _FORMS[equations[0]](case, case.n)
+
+
+def closed_form(case):
+    """The uncoupled closed form ``case`` has: returns a ``ClosedForm`` with the paper's equation
+    numbers of its exact and approximate forms and ``solve(t, form)``, or, with ``available``
+    False, the ``reason`` there is none (no closed form for the case's system and length law, or
+    one the case's switches or parameters rule out)."""
+    try:
+        (exact, approximate), constants = _constants(case)
+    except ValueError as error:
+        return ClosedForm(case, False, reason=str(error))
+    return ClosedForm(case, True, exact, approximate, bessel=isinstance(constants, _BesselForm))
+
+
+def _bessel_form(case):
+    """The ``_BesselForm`` of ``case``, or a ValueError if it has none."""
+    (exact, _), constants = _constants(case)
+    if not isinstance(constants, _BesselForm):
+        raise ValueError(f"the {case.schedule.law} law has no Bessel form: its uncoupled "
+                         f"Eq. {exact} is elementary and exact")
+    return constants
+
+
+def _bessel_values(form, i, z, library, advance=None):
     """Z = (J_ν(z), Y_ν(z)) and dZ/dz, shape (2, len(z)) each, by ``library``: mpmath (the exact
     evaluation the book reports) or scipy.special's jv, yv (agree with mpmath at 40 digits to
     1e-12 of the envelope √(J² + Y²) over every order and argument of the paper's cases:
     tests/test_bessel_library.py).
 
     dZ/dz = Z_(ν-1) - (ν/z) Z_ν (DLMF 10.6.2) costs two evaluations where mpmath's
-    ``derivative=1`` costs three.
+    ``derivative=1`` costs three. ``advance(1)``, if given, is called after each point by mpmath.
     """
     z = np.asarray(z, dtype=float)
     if library == "scipy":
@@ -163,11 +250,14 @@ def _bessel_values(form, i, z, library):
             for row, bessel in enumerate((mpmath.besselj, mpmath.bessely)):
                 values[row, k] = float(bessel(nu, x))
                 lower[row, k] = float(bessel(nu - 1, x))
+            if advance is not None:
+                advance(1)
     return values, lower - form.nu[i] / z * values
 
 
-def _bessel(case, t, form, library):
-    """Exact uncoupled solution: C_1, C_2 of each mode from f_i(0), ḟ_i(0)."""
+def _bessel(case, t, form, library, advance=None):
+    """Exact uncoupled solution: C_1, C_2 of each mode from f_i(0), ḟ_i(0); ``advance`` as in
+    ``_bessel_values``."""
     f, fdot = np.empty((case.n, len(t))), np.empty((case.n, len(t)))
     P, Pdot, w, wdot = form.P(t), form.Pdot(t), form.w(t), form.wdot(t)
     P0, Pdot0, w0, wdot0 = (float(g(np.array([0.0]))[0]) for g in
@@ -178,7 +268,7 @@ def _bessel(case, t, form, library):
         # f = P Z, ḟ = Ṗ Z + P κ ẇ Z'
         system = np.array([P0 * Z0[:, 0], Pdot0 * Z0[:, 0] + P0 * kappa * wdot0 * dZ0[:, 0]])
         C = np.linalg.solve(system, [case.f0[i], case.fdot0[i]])
-        Z, dZ = _bessel_values(form, i, kappa * w, library)
+        Z, dZ = _bessel_values(form, i, kappa * w, library, advance)
         f[i] = P * (C @ Z)
         fdot[i] = Pdot * (C @ Z) + P * kappa * wdot * (C @ dZ)
     return f, fdot
@@ -213,17 +303,10 @@ def _asymptotic(case, t, form):
     return _cosine(case, t, amplitude, phase)
 
 
-def _square(case, t):
-    """Eq. 31: f_i = L A_i cos(2 (D_ii - 1/4)^(1/2) ln L + Ψ_is), D_ii = (EI/mc²) λ_i⁴ - B_ii/4,
-    plus E_ii/4 with ``axial_inertia`` (as in ``square_exact``)."""
-    _, B = case.system.matrices(case.n)
-    E, _, _ = case.system.axial_force_terms(case.n)
-    k, _ = case.system.stiffness_law(case.n)
+def _square(case, t, form):
+    """Eq. 31: f_i = L A_i cos(2 (D_ii - 1/4)^(1/2) ln L + Ψ_is), ω_i of ``form``
+    (``_square_linear_beam``)."""
     s = case.schedule
-    D = k / s.c**2 - np.diag(B) / 4.0 + np.diag(E) / 4.0
-    if np.any(D <= 0.25):
-        raise ValueError(f"Eq. 31 oscillates only if D_ii > 1/4; got D_ii = {D.min():g}")
-    omega = np.sqrt(D - 0.25)
 
     def amplitude(times):
         L = s.length(times)
@@ -231,18 +314,9 @@ def _square(case, t):
 
     def phase(times):
         L = s.length(times)
-        return 2.0 * np.outer(omega, np.log(L)), 2.0 * np.outer(omega, s.rate(times) / L)
+        return 2.0 * np.outer(form.omega, np.log(L)), 2.0 * np.outer(form.omega, s.rate(times) / L)
 
     return _cosine(case, t, amplitude, phase)
-
-
-def _bessel_form(case):
-    kind = (type(case.system), type(case.schedule))
-    if kind not in _BESSEL_FORMS:
-        known = ", ".join(f"{s.__name__} {a.__name__}" for a, s in _BESSEL_FORMS)
-        raise ValueError(f"the paper gives no Bessel form for a {kind[1].__name__} "
-                         f"{kind[0].__name__}; Bessel forms exist for: {known}")
-    return _BESSEL_FORMS[kind](case, case.n)
 
 
 def bessel_arguments(case, t):
@@ -272,22 +346,27 @@ def osculating_constants(case, solution, mode=1):
     return np.unwrap(np.angle(K / K[0])), np.abs(K / K[0])
 
 
-def uncoupled(case, t, form="bessel", library="mpmath"):
+def uncoupled(case, t, form="bessel", library="scipy", progress=False):
     """The paper's uncoupled solution of ``case`` at times ``t``.
 
-    ``form="bessel"``: the exact solution of the uncoupled ODE (Eqs. 15, 21, 41 with J_ν, Y_ν by
-    mpmath; Eq. 31 for the square-linear case). ``form="asymptotic"``: the large-argument forms
+    ``form="bessel"``: the exact solution of the uncoupled ODE (Eqs. 15, 21, 41 with J_ν, Y_ν;
+    Eq. 31 for the square-linear case). ``form="asymptotic"``: the large-argument forms
     (Eqs. 16, 22, 42; Eq. 31 again for the square-linear case), with one
     ``AsymptoticValidityWarning`` naming each mode whose Bessel argument z falls during the run
     below ``asymptotics.threshold_argument``, where the form errs by more than 10 %, saying when
     and by how much. With a system's switches on, the orders the module docstring derives;
-    ``Tether(tether_weight=True)`` has a closed form only for a very fast retrieval (else a
-    ValueError). ``library``: how the Bessel
-    functions are evaluated, "mpmath" (exact, about 1 ms a point) or "scipy" (scipy.special, for
-    dense grids).
+    ``Tether(tether_weight=True)`` has a closed form only for a very fast retrieval. A case
+    without a closed form is a ValueError with ``closed_form(case).reason``.
+
+    ``library``: how the Bessel functions are evaluated: "scipy" (scipy.special, the default:
+    2,001 points in milliseconds, within 1e-12 of the envelope of mpmath's values on the paper's
+    cases, tests/test_bessel_library.py) or "mpmath" (exact, about 1 ms a point; the book's pages
+    pass it where they measure the asymptotic forms against the exact values). ``progress``: with
+    mpmath, a progress bar counting the points, on stderr if it is a terminal (never in a
+    notebook).
 
     Returns a ``Solution`` (modal coordinates in m^(3/2) for a beam, m for a tether; deflection in
-    m; ``evaluations`` None).
+    m; the integrator's diagnostics None).
     """
     if form not in FORMS:
         raise ValueError(f"form must be one of {', '.join(map(repr, FORMS))}; got {form!r}")
@@ -295,20 +374,21 @@ def uncoupled(case, t, form="bessel", library="mpmath"):
         raise ValueError(f"library must be one of {', '.join(map(repr, LIBRARIES))}; "
                          f"got {library!r}")
     t = case.times(t)
-    if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
-        f, fdot = _square(case, t)
+    _, constants = _constants(case)
+    if isinstance(constants, _SquareForm):
+        f, fdot = _square(case, t, constants)
+    elif form == "bessel":
+        bar = progress and library == "mpmath"
+        with count_bar(bar, case.n * (len(t) + 1), "Bessel functions (mpmath)") as advance:
+            f, fdot = _bessel(case, t, constants, library, advance if bar else None)
     else:
-        bessel_form = _bessel_form(case)
-        if form == "bessel":
-            f, fdot = _bessel(case, t, bessel_form, library)
-        else:
-            f, fdot = _asymptotic(case, t, bessel_form)
-            invalid = _invalid_modes(case, t, bessel_form, f)
-            if invalid:
-                warnings.warn(f"the large-argument (asymptotic) form errs by more than "
-                              f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: "
-                              + "; ".join(invalid.values()) + ". Use form='bessel'.",
-                              AsymptoticValidityWarning, stacklevel=2)
+        f, fdot = _asymptotic(case, t, constants)
+        invalid = _invalid_modes(case, t, constants, f)
+        if invalid:
+            warnings.warn(f"the large-argument (asymptotic) form errs by more than "
+                          f"{100 * ASYMPTOTIC_TOLERANCE:g} % below z*: "
+                          + "; ".join(invalid.values()) + ". Use form='bessel'.",
+                          AsymptoticValidityWarning, stacklevel=2)
     return Solution.of(case, t, f, fdot)
 
 
@@ -318,7 +398,7 @@ def asymptotic_validity(case, t):
     ``asymptotics.threshold_argument`` (where the form errs by more than 10 % of the envelope),
     saying when and by how much; empty if none does, or if the case has no Bessel form (the
     square-linear Eq. 31 is exact). The sentences of ``AsymptoticValidityWarning``."""
-    if (type(case.system), type(case.schedule)) == (Beam, SquareLinear):
+    if not closed_form(case).bessel:
         return {}
     t = case.times(t)
     form = _bessel_form(case)

@@ -41,12 +41,11 @@ from .numerical import METHODS, rtol_range
 from .schedules import Exponential, SquareLinear, Uniform
 from .systems import Beam, Tether
 
-LAWS = {"uniform": ("V", Uniform), "exponential": ("rate_constant", Exponential),
-        "square-linear": ("c", SquareLinear)}
+LAWS = {law.law: (law.constant, law) for law in (Uniform, Exponential, SquareLinear)}
 """Each law's name in the file, its constant, and its schedule."""
 
-SYSTEMS = {"beam": (Beam, ("EI", "m"), ("axial_inertia",)),
-           "tether": (Tether, ("ms", "rho", "Omega"), ("tether_weight", "axial_inertia"))}
+SYSTEMS = {system.kind: (system, tuple(system.parameters), system.switches)
+           for system in (Beam, Tether)}
 """Each system's table: its class, required numbers and optional switches."""
 
 _CONSTANT_TEXT = {"V": ("V = ", "m/s"), "rate_constant": ("rate constant ", "1/s"),
@@ -228,16 +227,11 @@ def read_case(path):
 def describe(case):
     """A one-line description of ``case``'s system and length law, with units."""
     system, s = case.system, case.schedule
-    if isinstance(system, Beam):
-        text = f"beam EI = {system.EI:g} N m², m = {system.m:g} kg/m"
-    else:
-        text = (f"tether ms = {system.ms:g} kg, rho = {system.rho:g} kg/m, "
-                f"Omega = {system.Omega:g} rad/s")
-    switches = SYSTEMS["beam" if isinstance(system, Beam) else "tether"][2]
-    on = [name for name in switches if getattr(system, name)]
+    text = f"{system.kind} " + ", ".join(f"{name} = {getattr(system, name):g} {unit}"
+                                         for name, unit in system.parameters.items())
+    on = [name for name in system.switches if getattr(system, name)]
     text += f" ({', '.join(on)} on)" if on else " (the paper's model)"
     L = case.schedule.length(np.array([0.0, case.t_end]))
-    name, (constant, _) = next((n, law) for n, law in LAWS.items() if isinstance(s, law[1]))
-    label, unit = _CONSTANT_TEXT[constant]
-    return (f"{text}; {name}, {label}{getattr(s, constant):.4g} {unit}: L = {L[0]:.4g} m to "
+    label, unit = _CONSTANT_TEXT[s.constant]
+    return (f"{text}; {s.law}, {label}{getattr(s, s.constant):.4g} {unit}: L = {L[0]:.4g} m to "
             f"{L[1]:.4g} m in {case.t_end:g} s")

@@ -7,7 +7,7 @@ import numpy as np
 
 from . import validation
 from .schedules import Schedule
-from .systems import Beam, Tether
+from .systems import System
 
 MAX_INTEGRATED_MODES = 20
 """Largest number of modes the solvers accept."""
@@ -30,7 +30,7 @@ class Case:
     in m^(3/2)/s; u = Σ f_i √2 sin(iπ y/L) for a tether (Eq. 34a), so f_i is in m and ḟ_i in m/s.
     ``modes_from_deflection`` and ``modes_from_shape`` give them from a deflection in metres."""
 
-    system: Beam | Tether
+    system: System
     schedule: Schedule
     f0: np.ndarray
     fdot0: np.ndarray
@@ -38,8 +38,9 @@ class Case:
     name: str = "custom"
 
     def __post_init__(self):
-        if not isinstance(self.system, (Beam, Tether)):
-            raise ValueError(f"system must be a Beam or a Tether, got {self.system!r}")
+        if not isinstance(self.system, System):
+            raise ValueError(f"system must be a Beam, a Tether or another System, got "
+                             f"{self.system!r}")
         if not isinstance(self.schedule, Schedule):
             raise ValueError(f"schedule must be a Uniform, Exponential or SquareLinear schedule, "
                              f"got {self.schedule!r}")
@@ -93,8 +94,12 @@ class Solution:
     """Modal coordinates ``f``, ``fdot`` (shape (n, len(t)); m^(3/2) and m^(3/2)/s for a beam, m
     and m/s for a tether) at times ``t`` (s), with the length L(t) (m) and the ``deflection``:
     tip u(L, t) of a beam, midpoint u(L/2, t) of a tether, in metres.
-    ``evaluations``: for a numerical solution, how many times the integrator evaluated the
-    coefficients of Eq. 7 / Eq. 35 (None for a closed form)."""
+
+    The integrator's diagnostics, as scipy's ``OdeResult`` carries them (all None for a closed
+    form): ``method`` and ``rtol`` asked for; ``steps``, the accepted steps; ``evaluations``, how
+    many times the coefficients (K, G) of Eq. 7 / Eq. 35 were evaluated (rejected steps
+    included); ``status``, 0 if the integrator reached the last output time and -1 if it failed
+    (an ``IntegrationError`` then carries the solution up to there), and its ``message``."""
 
     t: np.ndarray
     f: np.ndarray
@@ -102,14 +107,36 @@ class Solution:
     length: np.ndarray
     deflection: np.ndarray
     evaluations: int | None = None
+    method: str | None = None
+    rtol: float | None = None
+    steps: int | None = None
+    status: int | None = None
+    message: str | None = None
+
+    @property
+    def success(self):
+        """True if the integrator reached the last output time (status 0), False if it failed;
+        None for a closed form."""
+        return None if self.status is None else self.status == 0
 
     @classmethod
-    def of(cls, case, t, f, fdot, evaluations=None):
-        """The solution of ``case`` with modal coordinates ``f``, ``fdot`` at times ``t``: a
-        ``Solution`` with the length and deflection (m) computed from them."""
+    def of(cls, case, t, f, fdot, **diagnostics):
+        """The solution of ``case`` with modal coordinates ``f``, ``fdot`` at times ``t``: returns a
+        ``Solution`` with the length and deflection (m) computed from them, and the integrator's
+        ``diagnostics`` (keywords ``evaluations``, ``method``, ``rtol``, ``steps``, ``status``,
+        ``message``; None by default)."""
         validation.all_finite("f", f)
         validation.all_finite("fdot", fdot)
         length = case.schedule.length(t)
         deflection = case.system.displacement(f, length, case.system.observed_xi)
-        return cls(t=t, f=f, fdot=fdot, length=length, deflection=deflection,
-                   evaluations=evaluations)
+        return cls(t=t, f=f, fdot=fdot, length=length, deflection=deflection, **diagnostics)
+
+
+class IntegrationError(RuntimeError):
+    """``integrate`` failed before the last output time: the message says why; ``solution`` is the
+    ``Solution`` at the output times it reached (status -1, its ``message`` and the counts of
+    steps and evaluations spent)."""
+
+    def __init__(self, message, solution):
+        super().__init__(message)
+        self.solution = solution

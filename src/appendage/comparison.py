@@ -8,6 +8,7 @@ import numpy as np
 from .analytical import uncoupled
 from .cases import Case, Solution
 from .numerical import integrate, square_exact
+from .paper import FIGURES
 from .schedules import SquareLinear
 
 
@@ -65,12 +66,6 @@ def dop853_agreement(case, stop=None, rtol=1e-10, points=401):
     return float(np.abs(fast - reference).max() / np.abs(reference).max())
 
 
-WINDOWS = {"uniform": (0.0, 1.0), "exponential": (0.0, 1.0), "square": (0.0, 1.0),
-           "tether": (4000.0, 5000.0)}
-"""The time window (s) each figure zooms into: a few periods of the fastest mode of the beams at
-the start; for the tether, the end of the retrieval, where the solutions part most."""
-
-
 def nearest_index(times, values):
     """The index of the time of ``times`` (sorted, at least two) nearest to each of ``values``."""
     index = np.clip(np.searchsorted(times, values), 1, len(times) - 1)
@@ -95,12 +90,14 @@ def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, meth
     default: it agrees with mpmath at 40 digits to 1e-12 of the envelope, and each case page
     checks it against mpmath).
 
-    ``window`` defaults to ``WINDOWS[case.name]``, or the first 1 % of the case for other cases.
-    ``progress``: a progress bar for the integration (on a terminal only). Returns a
-    ``Comparison``; deflections in m, times in s.
+    ``window`` defaults to the zoom window of the paper's figure of the case
+    (``paper.FIGURES[case.name].window``), or the first 1 % of the case for other cases.
+    ``progress``: progress bars for the integration and, with ``library="mpmath"``, the Bessel
+    functions (on a terminal only). Returns a ``Comparison``; deflections in m, times in s.
     """
     t_sampled = np.linspace(0.0, case.t_end, n_sampled)
-    start, stop = window or WINDOWS.get(case.name, (0.0, case.t_end / 100))
+    figure = FIGURES.get(case.name)
+    start, stop = window or (figure.window if figure else (0.0, case.t_end / 100))
     tolerance = 1e-9 * case.t_end   # times closer than this are one time
     window = _snap(np.linspace(*case.times([start, stop]), n_window), t_sampled, tolerance)
     dense = _snap(np.linspace(0.0, case.t_end, n_dense), np.union1d(t_sampled, window),
@@ -111,5 +108,5 @@ def compare(case, n_dense=20_001, n_sampled=301, window=None, n_window=401, meth
                       numerical=integrate(case, t, method=method, rtol=rtol, progress=progress),
                       asymptotic=uncoupled(case, t, form="asymptotic"),
                       bessel=uncoupled(case, np.union1d(window, t_sampled), form="bessel",
-                                       library=library),
+                                       library=library, progress=progress),
                       exact=exact)

@@ -13,10 +13,11 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 from cycler import cycler
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.ticker import FuncFormatter, MaxNLocator
 
-PAPER_FIGURE = {"uniform": 2, "exponential": 3, "square": 4, "tether": 5}
-"""The paper's figure number for each of its cases."""
+from .analytical import closed_form
+from .paper import FIGURES
 
 DPI = 300
 """Resolution of every raster image (PNG) the figures are drawn at, in dots per inch."""
@@ -42,20 +43,12 @@ STYLE = {
 }
 """Matplotlib settings of the book's figures; ``use_book_style()`` applies them globally."""
 
-_WHERE = {"Beam": "tip deflection u(L, t)", "Tether": "midpoint deflection u(L/2, t)"}
 _SOLUTION_STYLE = {
     "numerical": dict(color=COLORS["blue"], linestyle="-", linewidth=0.9),
     "asymptotic": dict(color=COLORS["vermillion"], linestyle=(0, (5, 2)), linewidth=1.1),
     "bessel": dict(color=COLORS["green"], linestyle="none", marker="o", markersize=3.2,
                    markerfacecolor="none", markeredgewidth=0.9),
 }
-_EQUATIONS = {("Beam", "Uniform"): ("7", "16b"), ("Beam", "Exponential"): ("7", "22b"),
-              ("Beam", "SquareLinear"): ("7", "32"), ("Tether", "Exponential"): ("35", "43")}
-"""(coupled equation, approximate deflection) by (system, schedule): the paper's four cases."""
-_CASE_NAME = {"uniform": "uniform extension of a beam",
-              "exponential": "exponential extension of a beam",
-              "square": "square-linear extension of a beam",
-              "tether": "exponential retrieval of a tether"}
 _DIFFERENCE = {
     "asymptotic - numerical": ("approximate − numerical (both approximations)",
                                dict(color=COLORS["black"], linestyle="-", linewidth=1.3)),
@@ -78,6 +71,17 @@ def _figure(width, height, **kwargs):
     return plt.subplots(figsize=(width, height), layout="constrained", dpi=DPI, **kwargs)
 
 
+def _unmanaged_figure(width, height, **kwargs):
+    """A figure and its axes already closed in pyplot: a notebook shows it only where it is glued
+    or displayed (never at the end of the cell), and nothing needs to close it. It keeps an Agg
+    canvas, so that it draws and saves as any figure does (pyplot's inline backend, whose PNG
+    formatter a notebook uses, is set up by the first pyplot figure)."""
+    fig, axes = _figure(width, height, **kwargs)
+    plt.close(fig)
+    FigureCanvasAgg(fig)
+    return fig, axes
+
+
 def _book_style(draw):
     """Run the figure function ``draw`` under ``STYLE``, whatever the global settings."""
 
@@ -90,13 +94,9 @@ def _book_style(draw):
 
 
 def _equations(comparison):
+    """(coupled equation, approximate deflection's equation) of the case: the paper's numbers."""
     case = comparison.case
-    kind = (type(case.system).__name__, type(case.schedule).__name__)
-    return _EQUATIONS.get(kind, ("7" if _is_beam(comparison) else "35", "—"))
-
-
-def _is_beam(comparison):
-    return type(comparison.case.system).__name__ == "Beam"
+    return case.system.equation_of_motion, closed_form(case).approximate or "—"
 
 
 def _label(kind, comparison):
@@ -109,8 +109,8 @@ def _label(kind, comparison):
     return "exact uncoupled (Bessel) solution"
 
 
-def _ylabel(comparison):
-    return f"{_WHERE[type(comparison.case.system).__name__]} (m)"
+def _ylabel(case):
+    return f"{case.system.observed_point} (m)"
 
 
 def _bessel_is_asymptotic(comparison):
@@ -208,11 +208,11 @@ def paper_figure(comparison, title=True, bins=600):
               bins, band)
     ax.set_xlim(comparison.t[0], comparison.t[-1])
     ax.set_xlabel("time t (s)")
-    ax.set_ylabel(_ylabel(comparison))
+    ax.set_ylabel(_ylabel(comparison.case))
     _legend(fig)
-    name = comparison.case.name
-    if title and name in PAPER_FIGURE:
-        fig.suptitle(f"The paper's Fig. {PAPER_FIGURE[name]} regenerated: {_CASE_NAME[name]}")
+    figure = FIGURES.get(comparison.case.name)
+    if title and figure is not None:
+        fig.suptitle(f"The paper's Fig. {figure.number} regenerated: {figure.title}")
     return fig
 
 
@@ -239,7 +239,7 @@ def zoom_figure(comparison, windows, markers=60):
             ax.plot(s.t[keep], s.deflection[keep], label=_label("bessel", comparison),
                     **_SOLUTION_STYLE["bessel"])
         ax.set_xlim(start, stop)
-        ax.set_ylabel(_ylabel(comparison))
+        ax.set_ylabel(_ylabel(comparison.case))
         ax.set_title(f"({'abcdef'[k]}) {start:g} s to {stop:g} s", loc="left")
     axes[-1].set_xlabel("time t (s)")
     _legend(fig, 2, *axes[0].get_legend_handles_labels())
@@ -338,9 +338,10 @@ def case_figure(comparison, floor=1e-4, levels=(0.01, 0.1), bins=600, markers=15
     """Any case at a glance (the command line's figure): (a) the deflection over the whole run,
     numerical solid (its envelope where too dense to draw), the asymptotic form dashed and the
     exact uncoupled (Bessel) form as open markers at (at most ``markers`` of) its times, where the
-    case has one; (b) the differences of ``differences_figure``. Returns the matplotlib Figure."""
+    case has one; (b) the differences of ``differences_figure``. Returns the matplotlib Figure,
+    outside pyplot (nothing needs to close it)."""
     curves = _difference_curves(comparison, ())
-    fig, (top, bottom) = _figure(7.0, 6.4 + 0.2 * len(curves), nrows=2,
+    fig, (top, bottom) = _unmanaged_figure(7.0, 6.4 + 0.2 * len(curves), nrows=2,
                                  gridspec_kw={"height_ratios": [1.2, 1.0]})
     for kind, band in (("numerical", True), ("asymptotic", False)):
         solution = getattr(comparison, kind)
@@ -354,7 +355,7 @@ def case_figure(comparison, floor=1e-4, levels=(0.01, 0.1), bins=600, markers=15
                  **_SOLUTION_STYLE["bessel"])
     top.set_xlim(comparison.t[0], comparison.t[-1])
     top.set_xlabel("time t (s)")
-    top.set_ylabel(_ylabel(comparison))
+    top.set_ylabel(_ylabel(comparison.case))
     top.set_title("(a) deflection", loc="left")
     top.legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=2)
     _draw_differences(bottom, comparison, curves, floor, levels)
@@ -369,12 +370,71 @@ def solution_figure(case, solution, bins=600):
     dense to draw), for a case without a closed form. Returns the matplotlib Figure."""
     fig, ax = _figure(7.0, 3.6)
     n = solution.f.shape[0]
-    coupled = "7" if type(case.system).__name__ == "Beam" else "35"
+    coupled = case.system.equation_of_motion
     _draw(ax, solution.t, solution.deflection, _SOLUTION_STYLE["numerical"],
           f"numerical solution of the coupled Eq. {coupled} (n = {n})", bins, True)
     ax.set_xlim(solution.t[0], solution.t[-1])
     ax.set_xlabel("time t (s)")
-    ax.set_ylabel(f"{_WHERE[type(case.system).__name__]} (m)")
+    ax.set_ylabel(_ylabel(case))
+    _legend(fig)
+    return fig
+
+
+@_book_style
+def series_figure(series, xlabel, ylabel, xscale="linear", yscale="log", xticks=None,
+                  size=(6.4, 3.6)):
+    """Curves with markers, one per item of ``series`` ({label: (x, y)}), in the order and styles
+    of ``CYCLE``, with the legend above the axes (the cost figures of "Solving it fast"). Returns
+    the matplotlib Figure, outside pyplot (nothing needs to close it)."""
+    fig, ax = _unmanaged_figure(*size)
+    for (label, (x, y)), (color, style) in zip(series.items(), CYCLE, strict=False):
+        ax.plot(x, y, color=color, linestyle=style, marker="o", label=label)
+    ax.set_xscale(xscale)
+    ax.set_yscale(yscale)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if xticks is not None:
+        ax.set_xticks(xticks)
+    fig.legend(loc="outside upper center", ncol=2, frameon=False)
+    return fig
+
+
+_VALIDITY_LEVELS = (0.01, 0.05, 0.10)
+
+
+@_book_style
+def validity_figure(marked, offsets=None, nu_max=12.0, z_range=(0.1, 1e5)):
+    """The map of where the asymptotic form holds: ε(ν, z) (``large_argument_error``) shaded
+    beyond 1 %, 5 % and 10 % (contours labelled) over orders 0 to ``nu_max`` and arguments
+    ``z_range`` (log axis), and each mode of each case of ``marked`` ({label: its ModeRanges, from
+    ``studies.validity.mode_ranges``}) as a segment at its order from its smallest to its largest
+    argument, moved by ``offsets`` ({label: Δν}) where two cases share their orders. Returns the
+    matplotlib Figure, outside pyplot (nothing needs to close it)."""
+    from .asymptotics import large_argument_error, threshold_argument
+
+    offsets = offsets or {}
+    nu_grid = np.linspace(0.0, nu_max, 241)
+    z_grid = np.geomspace(*z_range, 451)
+    epsilon = large_argument_error(nu_grid[:, None], z_grid[None, :])
+    levels = _VALIDITY_LEVELS
+    fig, ax = _unmanaged_figure(7.0, 4.6)
+    ax.contourf(z_grid, nu_grid, epsilon, levels=[0.0, *levels, np.inf],
+                colors=["white", "0.93", "0.84", "0.72"])
+    lines = ax.contour(z_grid, nu_grid, epsilon, levels=levels, colors="0.35", linewidths=0.8,
+                       linestyles=[(0, (1, 1.5)), (0, (4, 2)), "-"])
+    label_at = nu_max - 1.5
+    ax.clabel(lines, fmt={lv: f"ε = {100 * lv:g} %" for lv in levels}, fontsize="small",
+              manual=[(threshold_argument(label_at, lv), label_at) for lv in levels])
+    for (label, modes), (color, style), marker in zip(marked.items(), CYCLE, "os^D",
+                                                      strict=False):
+        for k, mode in enumerate(modes):
+            y = mode.nu + offsets.get(label, 0.0)
+            ax.plot([mode.z_min, mode.z_max], [y, y], color=color, linestyle=style, linewidth=2.2,
+                    marker=marker, markersize=4, label=label if k == 0 else None)
+    ax.set_xscale("log")
+    ax.set_xlabel("Bessel argument z")
+    ax.set_ylabel("order ν")
+    ax.set_xlim(z_grid[0], z_grid[-1])
     _legend(fig)
     return fig
 

@@ -19,22 +19,17 @@ from scipy.integrate import quad_vec
 from . import validation
 from .cases import MAX_INTEGRATED_MODES
 from .schedules import Schedule
-from .shapes import cantilever_shape, string_shape
-from .systems import Beam, Tether
+from .systems import System
 
 
 def _check(system, schedule):
-    if not isinstance(system, (Beam, Tether)):
-        raise ValueError(f"system must be a Beam or a Tether, got {system!r}")
+    if not isinstance(system, System):
+        raise ValueError(f"system must be a Beam, a Tether or another System, got {system!r}")
     if not isinstance(schedule, Schedule):
         raise ValueError(f"schedule must be a Uniform, Exponential or SquareLinear schedule, "
                          f"got {schedule!r}")
     L = schedule.L0
     return L, float(schedule.rate(0.0)) / L
-
-
-def _shape(system):
-    return cantilever_shape if isinstance(system, Beam) else string_shape
 
 
 def modes_from_deflection(system, schedule, deflection, velocity=0.0, mix=(1.0,)):
@@ -111,7 +106,7 @@ def modes_from_shape(system, schedule, shape, velocity=None, n=3):
     shape = _callable("shape", shape, L)
     velocity = (lambda y: 0.0 * np.asarray(y, dtype=float)) if velocity is None else velocity
     velocity = _callable("velocity", velocity, L)
-    phi = _shape(system)
+    phi = system.shape
     modes = range(1, n + 1)
 
     def integrand(xi):
@@ -128,3 +123,14 @@ def modes_from_shape(system, schedule, shape, velocity=None, n=3):
     fdot0 = (scale * integrals[n:2 * n]
              - relative_rate * (system.length_exponent * f0 + f0 @ convective))
     return f0, fdot0
+
+
+def deflection_rate(case):
+    """The rate of change of ``Solution.deflection`` at t = 0 (m/s) from the case's modal initial
+    conditions: d/dt [L^e Σ f_i φ_i(ξ)] = L^e Σ (ḟ_i + e (L̇/L) f_i) φ_i(ξ) at the observed ξ (the
+    tip's transverse velocity of a beam, see the module docstring; the rate of the midpoint
+    deflection of a tether)."""
+    system = case.system
+    L, relative_rate = _check(system, case.schedule)
+    rates = case.fdot0 + system.length_exponent * relative_rate * case.f0
+    return float(system.displacement(rates, L, system.observed_xi))

@@ -323,9 +323,14 @@ class _Problem:
 
 
 def magnus(case, t, n, rtol, reached=None):
-    """(f, ḟ, steps, evaluations) of ``case`` with ``n`` modes at the output times ``t`` (checked,
-    t[-1] > 0): the integrator of this module; evaluations counts calls of the coefficients.
-    ``reached(t)``, if given, is called with the time of each accepted step (a progress bar).
+    """The integrator of this module on ``case`` with ``n`` modes at the output times ``t``
+    (checked, t[-1] > 0). ``reached(t)``, if given, is called with the time of each accepted step
+    (a progress bar).
+
+    Returns (f, ḟ, steps, evaluations, failure): f and ḟ (shape (n, k)) at the first k output
+    times, all of them unless the integration failed; the accepted steps; the evaluations of the
+    coefficients (K, G), four per step attempted (rejected ones included); and failure, None or
+    the reason the step size collapsed (the solution then stops at the last accepted step).
 
     BLAS is held to one thread meanwhile: its matrices are at most 40 × 40, where threads only add
     overhead, and under load they made a run ten times slower (measured)."""
@@ -342,18 +347,18 @@ def _integrate(case, t, n, rtol, reached):
     schedule, t_end = case.schedule, t[-1]
     L0, rate0, _ = schedule.relative_rates(np.array(0.0))
     dt = min(t_end, 0.05 / abs(rate0)) if rate0 != 0 else t_end
-    t_a, steps, attempts = 0.0, [], 0
+    t_a, steps, attempts, failure = 0.0, [], 0, None
     while t_a < t_end:
         dt = min(dt, t_end - t_a)
         L_a = schedule.relative_rates(np.array(t_a))[0]
         while abs(np.log(schedule.relative_rates(np.array(t_a + dt))[0] / L_a)) > MAX_LOG_STEP:
             dt /= 2.0
-        attempts += 1
         if len(steps) > MAX_STEPS or dt <= 1e-12 * t_end:
-            raise RuntimeError(f"method='magnus' cannot meet rtol = {rtol:g}: the step fell to "
-                               f"{dt:.3g} s at t = {t_a:.6g} s after {len(steps)} steps (it "
-                               f"needs the modal frequencies to be fast against L̇/L; try "
-                               f"method='DOP853')")
+            failure = (f"method='magnus' cannot meet rtol = {rtol:g}: the step fell to "
+                       f"{dt:.3g} s at t = {t_a:.6g} s after {len(steps)} steps (it needs the "
+                       f"modal frequencies to be fast against L̇/L; try method='DOP853')")
+            break
+        attempts += 1
         step = _Step(problem, t_a, t_a + dt, q)
         if step.failed:
             dt /= 2.0
@@ -365,14 +370,18 @@ def _integrate(case, t, n, rtol, reached):
             scale = max(scale, np.abs(problem.weights * q).max())
             reached(t_a)
         dt *= min(2.0, max(0.2, 0.9 * (rtol / max(error, 1e-300)) ** 0.25))
-    states = _dense(problem, steps, t, q_initial=problem.to_state(0.0, f0, fdot0))
-    f, fdot = problem.from_states(t, states)
-    return f, fdot, len(steps), attempts * _NODES
+    done = t[t <= t_a] if steps else t[t == 0.0]
+    states = _dense(problem, steps, done, q_initial=problem.to_state(0.0, f0, fdot0))
+    f, fdot = problem.from_states(done, states)
+    return f, fdot, len(steps), attempts * _NODES, failure
 
 
 def _dense(problem, steps, t, q_initial):
-    """States at the output times t from the accepted steps."""
+    """States at the output times t from the accepted steps (t = 0 only, if there are none)."""
     states = np.empty((len(t), 2 * problem.n))
+    if not steps:
+        states[:] = q_initial
+        return states
     ends = np.array([step.t_b for step in steps])
     owner = np.minimum(np.searchsorted(ends, t, side="left"), len(steps) - 1)
     for index in np.unique(owner):

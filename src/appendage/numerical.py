@@ -1,11 +1,12 @@
 """The coupled Eq. 7 (beam) / Eq. 35 (tether) integrated numerically, and Eq. 29 exactly."""
 
 import numpy as np
+import scipy.integrate
 from scipy.integrate import solve_ivp
 from scipy.linalg import eig, solve
 
 from . import validation
-from .cases import Solution
+from .cases import IntegrationError, Solution
 from .magnus import magnus
 from .progress import time_bar
 from .schedules import SquareLinear
@@ -47,8 +48,11 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=
 
     Returns a ``Solution``: modal coordinates f (m^(3/2) for a beam, m for a tether) and ḟ (per
     second) at ``t``, the length L (m), the deflection (m) at the tip of a beam or the middle of a
-    tether, and ``evaluations``, the number of evaluations of the coefficients (K, G) (solve_ivp's
-    nfev).
+    tether, and the diagnostics: ``method``, ``rtol``, ``steps`` (accepted steps), ``evaluations``
+    of the coefficients (K, G) (solve_ivp's nfev plus njev, each evaluating them once; Magnus:
+    four per step attempted), ``status`` 0 and ``message``. If the integrator fails, an
+    ``IntegrationError`` (a RuntimeError) whose ``solution`` holds the output times reached,
+    status -1 and the integrator's message.
     """
     t = case.times(t)
     f0, fdot0 = case.initial_state(n)
@@ -64,18 +68,48 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=
         raise ValueError("atol is not used by method='magnus' (its error control is relative "
                          "to the largest state); leave it None")
     if t[-1] == 0.0:
-        return Solution.of(case, t, f0[:, None], fdot0[:, None], evaluations=0)
+        return Solution.of(case, t, f0[:, None], fdot0[:, None], evaluations=0, method=method,
+                           rtol=rtol, steps=0, status=0, message=_SUCCESS)
     with time_bar(progress, t[-1], f"integrating ({method}, n = {n})") as reached:
         if method == "magnus":
-            f, fdot, _, evaluations = magnus(case, t, n, rtol, reached)
-            return Solution.of(case, t, f, fdot, evaluations=evaluations)
-        f, fdot, evaluations = _solve_ivp(case, t, f0, fdot0, method, rtol, atol, reached)
-    return Solution.of(case, t, f, fdot, evaluations=evaluations)
+            f, fdot, steps, evaluations, failure = magnus(case, t, n, rtol, reached)
+        else:
+            f, fdot, steps, evaluations, failure = _solve_ivp(case, t, f0, fdot0, method, rtol,
+                                                              atol, reached)
+    diagnostics = dict(method=method, rtol=rtol, steps=steps, evaluations=evaluations)
+    if failure is None:
+        return Solution.of(case, t, f, fdot, status=0, message=_SUCCESS, **diagnostics)
+    reached_t = t[:f.shape[1]]
+    finite = np.all(np.isfinite(f)) and np.all(np.isfinite(fdot))
+    partial = Solution.of(case, reached_t, f, fdot, status=-1, message=failure,
+                          **diagnostics) if finite else None
+    prefix = "" if method == "magnus" else f"solve_ivp ({method}) failed: "
+    raise IntegrationError(prefix + failure, partial)
+
+
+_SUCCESS = "The solver successfully reached the end of the integration interval."
+"""The message of a successful integration (solve_ivp's own)."""
+
+
+def _counting(base):
+    """(a subclass of the solve_ivp method class ``base`` that counts its accepted steps, the
+    list holding the count): OdeSolver.step calls ``_step_impl`` once per accepted step, after
+    any rejected attempts, and returns its success."""
+    accepted = [0]
+
+    class Counting(base):
+        def _step_impl(self):
+            success, message = super()._step_impl()
+            accepted[0] += bool(success)
+            return success, message
+
+    return Counting, accepted
 
 
 def _solve_ivp(case, t, f0, fdot0, method, rtol, atol, reached):
-    """(f, ḟ, nfev) at ``t`` by ``scipy.integrate.solve_ivp``; ``reached(time)`` is told of each
-    evaluation's time."""
+    """(f, ḟ, steps, evaluations, failure) at ``t`` by ``scipy.integrate.solve_ivp``:
+    evaluations are nfev + njev; failure is None or solve_ivp's message; ``reached(time)`` is told
+    of each evaluation's time."""
     n = len(f0)
     scale = max(np.abs(f0).max(), np.abs(fdot0).max()) or 1.0
     atol = rtol * scale if atol is None else validation.positive("atol", atol)
@@ -91,11 +125,12 @@ def _solve_ivp(case, t, f0, fdot0, method, rtol, atol, reached):
         return np.concatenate([state[n:], K @ state[:n] + G @ state[n:]])
 
     extra = {"jac": jacobian} if method in _IMPLICIT else {}
-    result = solve_ivp(rhs, (0.0, t[-1]), np.concatenate([f0, fdot0]), method=method, t_eval=t,
+    solver, accepted = _counting(getattr(scipy.integrate, method))
+    result = solve_ivp(rhs, (0.0, t[-1]), np.concatenate([f0, fdot0]), method=solver, t_eval=t,
                        rtol=rtol, atol=atol, **extra)
-    if not result.success:
-        raise RuntimeError(f"solve_ivp ({method}) failed: {result.message}")
-    return result.y[:n], result.y[n:], result.nfev
+    y = np.asarray(result.y, dtype=float).reshape(2 * n, -1)
+    return (y[:n], y[n:], accepted[0], result.nfev + result.njev,
+            None if result.success else result.message)
 
 
 def square_exact(case, t):
@@ -109,7 +144,7 @@ def square_exact(case, t):
     coefficients stay constant in s and D gains E/4, E = ``beam_axial_matrix(n)``.
 
     Returns a ``Solution`` at ``t`` (s): f in m^(3/2), ḟ in m^(3/2)/s, the tip deflection in m;
-    ``evaluations`` None.
+    the integrator's diagnostics None.
     """
     if not isinstance(case.system, Beam) or not isinstance(case.schedule, SquareLinear):
         raise ValueError("square_exact needs a Beam case with a SquareLinear schedule (Eq. 23)")

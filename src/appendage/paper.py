@@ -1,4 +1,7 @@
-"""The paper's four cases: Tables 1 and 2 and the initial conditions stated in the text."""
+"""The paper's facts in one place: its four cases (Tables 1 and 2 and the initial conditions stated
+in the text) and its four figures (``FIGURES``: one ``PaperFigure`` record each)."""
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -64,3 +67,26 @@ def paper_case(name):
     if name not in _CASES:
         raise ValueError(f"name must be one of {', '.join(map(repr, CASE_NAMES))}; got {name!r}")
     return _CASES[name]()
+
+
+@dataclass(frozen=True)
+class PaperFigure:
+    """One figure of the paper: its ``number``, the name of its ``case`` (``paper_case(case)``),
+    its ``title`` (what it shows, for a figure's heading) and the time ``window`` (start, stop), in
+    s, that the book's zoomed view of it shows."""
+
+    number: int
+    case: str
+    title: str
+    window: tuple
+
+
+FIGURES = {figure.case: figure for figure in (
+    PaperFigure(2, "uniform", "uniform extension of a beam", (0.0, 1.0)),
+    PaperFigure(3, "exponential", "exponential extension of a beam", (0.0, 1.0)),
+    PaperFigure(4, "square", "square-linear extension of a beam", (0.0, 1.0)),
+    PaperFigure(5, "tether", "exponential retrieval of a tether", (4000.0, 5000.0)),
+)}
+"""The paper's Figs. 2-5 by case name, in the order of ``CASE_NAMES``. The zoom windows: a few
+periods of the fastest mode of the beams at the start; for the tether, the end of the retrieval,
+where the solutions part most."""

@@ -28,3 +28,14 @@ def items_bar(enabled, items, description):
     if not enabled:
         return items
     return tqdm(items, desc=description, disable=None, leave=False)
+
+
+@contextmanager
+def count_bar(enabled, total, description):
+    """A bar counting up to ``total`` items: yields a function ``advance(k)`` to call as k more
+    are done (a no-op if not ``enabled`` or stderr is not a terminal)."""
+    if not enabled:
+        yield lambda _k=1: None
+        return
+    with tqdm(total=total, desc=description, disable=None, leave=False) as bar:
+        yield bar.update

@@ -12,17 +12,12 @@ from pathlib import Path
 import numpy as np
 
 from . import validation
-from .analytical import bessel_arguments, uncoupled
+from .analytical import bessel_arguments, closed_form
 from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_argument_error
 from .casefile import MAX_POINTS, describe
 from .comparison import Comparison, compare, nearest_index
 from .envelopes import fit_exponent, modal_amplitude, modal_frequency
 from .numerical import integrate
-from .systems import Beam
-
-LAWS = {"Beam": (0.5, "L^(1/2)"), "Tether": (-0.25, "L^(-1/4)")}
-"""The paper's amplitude law for each system: exponent and its name."""
-
 
 SLOW = 0.1
 """Largest slowness abs(L̇/L)/ω_i at which the summary trusts the adiabatic amplitude."""
@@ -36,7 +31,8 @@ class Report:
     """``case`` solved: ``numerical`` (a Solution on ``t``), and, where the case has a closed form,
     ``comparison`` (the Comparison of Figs. 2-5) and ``bessel`` (the exact uncoupled form on
     ``t``, None for the square-linear case, whose Eq. 31 is both forms, and whose exact coupled
-    Eq. 29 is ``comparison.exact``); ``closed_form`` says why there is none otherwise;
+    Eq. 29 is ``comparison.exact``); ``closed_form``, the case's ``ClosedForm`` (its ``reason``
+    says why there is none);
     ``warnings``, the messages of ``AsymptoticValidityWarning``; ``rows``, the indices of ``t``
     at the ``points`` evenly spaced output times (the CSV's rows; ``t`` adds the grids of
     ``compare``)."""
@@ -47,7 +43,7 @@ class Report:
     numerical: object
     comparison: Comparison | None
     bessel: object
-    closed_form: str
+    closed_form: object
     method: str
     rtol: float
     warnings: list = field(default_factory=list)
@@ -71,17 +67,12 @@ def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
     (at least 2; plus the grids of ``compare``), and the closed forms where the case has them.
     ``progress``: a progress bar on a terminal. Returns a ``Report``."""
     _check(case, points)
-    try:
-        uncoupled(case, [0.0], form="bessel", library="scipy")
-        closed_form = ""
-    except ValueError as error:
-        closed_form = str(error)
-    if closed_form:
+    form = closed_form(case)
+    if not form.available:
         t = np.linspace(0.0, case.t_end, points)
         numerical = integrate(case, t, method=method, rtol=rtol, progress=progress)
         return Report(case=case, t=t, rows=np.arange(points), numerical=numerical,
-                      comparison=None, bessel=None, closed_form=closed_form, method=method,
-                      rtol=rtol)
+                      comparison=None, bessel=None, closed_form=form, method=method, rtol=rtol)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", AsymptoticValidityWarning)
         comparison = compare(case, n_dense=points, method=method, rtol=rtol, progress=progress)
@@ -92,11 +83,10 @@ def simulate(case, method="magnus", rtol=1e-10, points=20_001, progress=False):
     t = comparison.t
     # the evenly spaced times, as compare merged them (within 1e-9 t_end of the even grid)
     rows = nearest_index(t, np.linspace(0.0, case.t_end, points))
-    has_bessel = comparison.exact is None
-    bessel = uncoupled(case, t, form="bessel", library="scipy") if has_bessel else None
+    bessel = form.solve(t, form="bessel", library="scipy") if form.bessel else None
     return Report(case=case, t=t, rows=rows, numerical=comparison.numerical,
-                  comparison=comparison, bessel=bessel, closed_form="", method=method, rtol=rtol,
-                  warnings=messages)
+                  comparison=comparison, bessel=bessel, closed_form=form, method=method,
+                  rtol=rtol, warnings=messages)
 
 
 def table(report):
@@ -117,23 +107,17 @@ def table(report):
     return list(columns), np.column_stack(list(columns.values()))[report.rows]
 
 
-def _where(case):
-    return "tip" if isinstance(case.system, Beam) else "midpoint"
-
-
 def summary(report):
-    """The text summary of ``report``: lines of fixed format (deterministic for a given case)."""
+    """The text summary of ``report`` (what ``python -m appendage simulate`` prints): returns a
+    string of lines of fixed format (deterministic for a given case)."""
     case, numerical = report.case, report.numerical
-    n = numerical.f.shape[0]
+    n, where = numerical.f.shape[0], case.system.observed_place
     lines = [describe(case),
-             f"initial {_where(case)} deflection {numerical.deflection[0]:.4g} m; modes "
+             f"initial {where} deflection {numerical.deflection[0]:.4g} m; modes "
              f"integrated n = {n} ({report.method}, rtol = {report.rtol:g}); "
              f"{len(report.rows)} output times in the CSV"]
     omega = modal_frequency(case, np.array([0.0, case.t_end]))
-    try:
-        nu, z = bessel_arguments(case, report.t)
-    except ValueError:
-        nu = z = None
+    nu, z = bessel_arguments(case, report.t) if report.closed_form.bessel else (None, None)
     lines.append("")
     header = f"{'mode':>4}  {'f start (Hz)':>12}  {'f end (Hz)':>12}"
     if z is not None:
@@ -171,10 +155,10 @@ def _growth(report, amplitude):
     mode = int(np.argmax(amplitude.deflection[:, 0]))
     a = amplitude.deflection[mode]
     L = numerical.length
-    exponent, law = LAWS[type(case.system).__name__]
-    lines = [f"amplitude of mode {mode + 1} at the {_where(case)}: {a[0]:.4g} m at L = "
-             f"{L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth x{a[-1] / a[0]:.4g}; "
-             f"the {law} law gives x{(L[-1] / L[0]) ** exponent:.4g}"]
+    exponent, law = case.system.amplitude_exponent, case.system.amplitude_law
+    lines = [f"amplitude of mode {mode + 1} at the {case.system.observed_place}: {a[0]:.4g} m "
+             f"at L = {L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth "
+             f"x{a[-1] / a[0]:.4g}; the {law} law gives x{(L[-1] / L[0]) ** exponent:.4g}"]
     if np.all(a > 0):
         fit = fit_exponent(L, a)
         lines.append(f"fitted exponent of that amplitude against L: {fit.exponent:.4f} "
@@ -205,8 +189,8 @@ def _checks(report, omega, amplitude):
     at_rest = np.flatnonzero(~case.started & (share > 0.01 * u.max()))
     for i in at_rest:
         lines.append(f"mode {i + 1} starts at rest but the coupling excites it to "
-                     f"{share[i]:.4g} m at the {_where(case)} ({100 * share[i] / u.max():.3g} % "
-                     f"of the peak)")
+                     f"{share[i]:.4g} m at the {case.system.observed_place} "
+                     f"({100 * share[i] / u.max():.3g} % of the peak)")
     moving = case.started | (share > 0.01 * u.max())
     fastest = float(omega[moving].max())
     per_period = 2 * np.pi / (fastest * case.t_end / (len(report.rows) - 1))
@@ -222,7 +206,7 @@ def _validity(report, nu, z):
     """Whether the closed forms hold: the smallest Bessel argument, the warning, the differences."""
     comparison = report.comparison
     if comparison is None:
-        return [f"the paper's closed forms do not apply: {report.closed_form}"]
+        return [f"the paper's closed forms do not apply: {report.closed_form.reason}"]
     lines = []
     if z is None:
         lines.append("the square-linear law has no Bessel form: Eq. 31 solves the uncoupled "

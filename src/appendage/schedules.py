@@ -2,6 +2,7 @@
 square-linear (Eq. 23)."""
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -12,9 +13,13 @@ _STATIC = "a fixed length is not a deployment or a retrieval"
 
 class Schedule:
     """A length law L(t). Subclasses give ``_length``, ``_rate`` (L̇) and ``_acceleration`` (L̈);
-    the public methods check that t is before the length reaches zero."""
+    the public methods check that t is before the length reaches zero. Facts (class attributes):
+    ``law``, the law's name in text and case files, and ``constant``, the field of its constant
+    besides L0."""
 
     L0: float
+    law: ClassVar[str]
+    constant: ClassVar[str]
 
     def zero_time(self):
         """The first time t > 0 at which L(t) reaches zero (s; ``inf`` if never)."""
@@ -63,6 +68,9 @@ class Uniform(Schedule):
     L0: float
     V: float
 
+    law: ClassVar[str] = "uniform"
+    constant: ClassVar[str] = "V"
+
     def __post_init__(self):
         object.__setattr__(self, "L0", validation.positive("L0", self.L0))
         object.__setattr__(self, "V", validation.nonzero("V", self.V, _STATIC))
@@ -88,6 +96,9 @@ class Exponential(Schedule):
     L0: float
     rate_constant: float
 
+    law: ClassVar[str] = "exponential"
+    constant: ClassVar[str] = "rate_constant"
+
     def __post_init__(self):
         object.__setattr__(self, "L0", validation.positive("L0", self.L0))
         object.__setattr__(self, "rate_constant",
@@ -109,6 +120,9 @@ class SquareLinear(Schedule):
 
     L0: float
     c: float
+
+    law: ClassVar[str] = "square-linear"
+    constant: ClassVar[str] = "c"
 
     def __post_init__(self):
         object.__setattr__(self, "L0", validation.positive("L0", self.L0))

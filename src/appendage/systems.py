@@ -17,17 +17,24 @@ class System(Protocol):
     """What the solvers, figures and reports ask of an appendage: ``Beam`` and ``Tether``
     implement it, so no module needs a class's name.
 
-    Facts (class attributes): ``observed_xi`` and ``observed_point`` (where and what
-    ``Solution.deflection`` is), ``length_exponent`` (e in u = L^e Σ f_i φ_i), the paper's
-    ``amplitude_exponent`` and its name ``amplitude_law``, the coupled ``equation_of_motion``'s
-    number, and ``closed_forms``: for each length law with an uncoupled closed form, the numbers of
-    its exact and approximate (large-argument) equations.
+    Facts (class attributes): ``kind`` (its word in text and case files: "beam", "tether"),
+    ``parameters`` ({field: unit} of the numbers that define it) and ``switches`` (its boolean
+    fields that keep what the paper drops), ``observed_xi``, ``observed_place`` and
+    ``observed_point`` (where and what ``Solution.deflection`` is), ``length_exponent`` (e in
+    u = L^e Σ f_i φ_i), the paper's ``amplitude_exponent`` and its name ``amplitude_law``, the
+    coupled ``equation_of_motion``'s number, and ``closed_forms``: for each length law (schedule
+    class) with an uncoupled closed form, the numbers of its exact and approximate
+    (large-argument) equations.
 
     Behaviour: ``matrices(n)``, ``stiffness_law(n)``, ``stiffness(L, n)``,
-    ``coefficients(n, schedule)``, ``axial_force_terms(n)``, ``displacement(f, L, xi)``,
-    ``is_paper_model``."""
+    ``coefficients(n, schedule)``, ``axial_force_terms(n)``, ``shape(i, xi, derivative)``,
+    ``displacement(f, L, xi)``, ``is_paper_model``."""
 
+    kind: ClassVar[str]
+    parameters: ClassVar[dict]
+    switches: ClassVar[tuple]
     observed_xi: ClassVar[float]
+    observed_place: ClassVar[str]
     observed_point: ClassVar[str]
     length_exponent: ClassVar[float]
     amplitude_exponent: ClassVar[float]
@@ -36,19 +43,31 @@ class System(Protocol):
     closed_forms: ClassVar[dict]
 
     @property
-    def is_paper_model(self) -> bool: ...
+    def is_paper_model(self) -> bool:
+        """True if every switch is off (the paper's equations as printed)."""
 
-    def matrices(self, n): ...
+    def matrices(self, n):
+        """(A, B) of the Galerkin equations for ``n`` modes: dimensionless n × n arrays."""
 
-    def stiffness_law(self, n): ...
+    def stiffness_law(self, n):
+        """(k, p): the bare stiffness diagonal is k / L^p; returns k (n,) and the power p."""
 
-    def stiffness(self, L, n): ...
+    def stiffness(self, L, n):
+        """The diagonal of C at length ``L`` (m), in 1/s², shape (n,) + shape of L."""
 
-    def coefficients(self, n, schedule): ...
+    def coefficients(self, n, schedule):
+        """The function t -> (K, G) of f̈ = K f + G ḟ: n × n arrays, K in 1/s², G in 1/s."""
 
-    def axial_force_terms(self, n): ...
+    def axial_force_terms(self, n):
+        """(E, j, K0) that the switches add to C (all zero in the paper's model); returns
+        three arrays."""
 
-    def displacement(self, f, L, xi): ...
+    def shape(self, i, xi, derivative=0):
+        """The i-th shape function at ξ = y/L, or its ``derivative``-th ξ-derivative:
+        dimensionless."""
+
+    def displacement(self, f, L, xi):
+        """u(ξL, t) (m) from the modal coordinates ``f`` of shape (n, ...) at length ``L``."""
 
 
 def _switch(name, value):
@@ -100,8 +119,17 @@ class Beam:
     m: float
     axial_inertia: bool = False
 
+    kind: ClassVar[str] = "beam"
+
+    parameters: ClassVar[dict] = {"EI": "N m²", "m": "kg/m"}
+    """The numbers that define a beam, with their units."""
+
+    switches: ClassVar[tuple] = ("axial_inertia",)
+
     observed_xi: ClassVar[float] = 1.0
     """Where ``Solution.deflection`` is taken: the tip, ξ = y/L = 1."""
+
+    observed_place: ClassVar[str] = "tip"
 
     observed_point: ClassVar[str] = "tip deflection u(L, t)"
 
@@ -161,6 +189,11 @@ class Beam:
         of L."""
         return _stiffness(self, L, n)
 
+    def shape(self, i, xi, derivative=0):
+        """φ̂_i(ξ) of Eq. 6a or its ``derivative``-th ξ-derivative (``cantilever_shape``):
+        dimensionless."""
+        return cantilever_shape(i, xi, derivative)
+
     def displacement(self, f, L, xi):
         """u(ξL, t) (m) = L^(-1/2) Σ f_i φ̂_i(ξ) (Eqs. 5a, 6a), modal coordinates f of shape
         (n, ...) in m^(3/2)."""
@@ -185,8 +218,17 @@ class Tether:
     tether_weight: bool = False
     axial_inertia: bool = False
 
+    kind: ClassVar[str] = "tether"
+
+    parameters: ClassVar[dict] = {"ms": "kg", "rho": "kg/m", "Omega": "rad/s"}
+    """The numbers that define a tether, with their units."""
+
+    switches: ClassVar[tuple] = ("tether_weight", "axial_inertia")
+
     observed_xi: ClassVar[float] = 0.5
     """Where ``Solution.deflection`` is taken: the midpoint, ξ = y/L = 1/2."""
+
+    observed_place: ClassVar[str] = "midpoint"
 
     observed_point: ClassVar[str] = "midpoint deflection u(L/2, t)"
 
@@ -259,6 +301,11 @@ class Tether:
         """The diagonal of C (Eq. 36c with uniform T), T i²π² / (ρ L²), in 1/s², shape
         (n,) + shape of L."""
         return _stiffness(self, L, n)
+
+    def shape(self, i, xi, derivative=0):
+        """φ_i(ξ) = √2 sin(iπξ) of Eq. 34b or its ``derivative``-th ξ-derivative
+        (``string_shape``): dimensionless."""
+        return string_shape(i, xi, derivative)
 
     def displacement(self, f, L, xi):
         """u(ξL, t) (m) = Σ f_i √2 sin(iπξ) (Eqs. 34a, 34b), modal coordinates f of shape (n, ...)

@@ -12,8 +12,7 @@ from scipy.special import roots_legendre
 
 import appendage as ap
 from appendage.matrices import beam_axial_matrix, tether_tension_matrices
-from test_matrices import quad
-from test_solutions import relative_error
+from conftest import quad, relative_error
 
 BEAM = ap.paper_case("uniform").system
 TETHER = ap.paper_case("tether").system

@@ -1,5 +1,6 @@
-"""The helpers of the page "What the model leaves out" (book/assumptions.ipynb): a mode's frequency
-with the systems' switches (``envelopes.modal_frequency``), its amplitude and accumulated phase
+"""appendage.envelopes by a mode's phase (first written for the page "What the model leaves out",
+book/assumptions.ipynb): a mode's frequency with the systems' switches
+(``envelopes.modal_frequency``), its amplitude and accumulated phase
 (``envelopes.modal_oscillation``) and a time grid evenly spaced in a mode's phase
 (``envelopes.phase_times``) and a running mean over a span of phase (``envelopes.phase_average``),
 against closed forms and the coefficients of Eq. 7 / Eq. 35."""
