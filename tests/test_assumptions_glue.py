@@ -115,7 +115,7 @@ def test_truncation_quoted_hand_example():
         "0.31 %", "2.6 %", "0.03 %")
     assert (q["beam_need_01"], q["tether_need_1"], q["tether_need_01"]) == ("4", "4", "8, > 10")
     assert q["omega_tether"] == "10" and q["omega_beam"] == f"{(9.5 * np.pi / 1.8751) ** 2:.0f}"
-    assert q["n_reference"] == "20" and q["floor"] == "1 × 10⁻⁵"
+    assert q["n_reference"] == "20" and q["floor"] == "1 × 10⁻⁴"
     assert re.fullmatch(r"\d\.\d\d at j = 2 to \d\.\d\d\d at j = 10", q["A_tether"])
 
 
