@@ -44,6 +44,7 @@ sphinx:
     unique_scripts: book/_ext
     paper_numbers: book/_ext     # no Sphinx figure numbers: the book's numbers are the paper's
     build_record: book/_ext      # sources digest, commit, date and versions (book/reproduce.md)
+    plain_docstrings: book/_ext  # a docstring's |x| is an absolute value, not a substitution
   config:
     # Markdown that cells display (tables built with IPython's Markdown) is parsed as MyST, with
     # its tables and math; myst-nb's default, CommonMark, prints a table's pipes as text.

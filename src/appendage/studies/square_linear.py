@@ -6,7 +6,7 @@ With L̇/L = c/2L² and L̈/L = -c²/4L⁴, Eq. 7 becomes Eq. 24, f̈ + (c/L²) 
 the constant D = (L⁴/c²) Λ - (A + B)/4 = (EI/mc²) diag(λ_i⁴) - (A + B)/4; in s = ln L² (Eq. 27a)
 it is Eq. 27b, f'' + (A - 1) f' + D f = 0, and in state form (Eq. 28) dq/ds = H q with
 q = (f, df/ds) and H = [[0, 1], [-D, 1 - A]]. Eq. 31 solves the uncoupled Eq. 30,
-f_i'' - f_i' + D_ii f_i = 0, whose roots are 1/2 ± i (D_ii - 1/4)^(1/2).
+f_i'' - f_i' + D_ii f_i = 0, whose roots are 1/2 ± i (D_ii - 1/4)^(1/2). Its functions::
 
     constant_system   D (Eq. 24) from Λ(L) at any length, H (Eq. 28) and K = D + A/2 - 1/4, the
                       stiffness of g = e^(-s/2) f (a conservative gyroscopic system)
