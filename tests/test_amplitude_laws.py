@@ -2,9 +2,11 @@
 with a known p (with and without noise, piecewise, with the own frequency of a switched model
 computed here from an mpmath quadrature), slowness and cycle counts in closed form for the
 exponential beam, the exact coupled Eq. 29, the tether's uncoupled Bessel solution (Eq. 41) by
-scipy.special, and hand-written tables."""
+scipy.special, the diagonals of Eqs. 8a and 36a and the slowness of each closed form against its
+Bessel argument worked out by hand, and hand-written tables."""
 
 import math
+import re
 from functools import partial
 
 import matplotlib
@@ -294,6 +296,11 @@ def test_breakdown_of_the_exponential_deployment(exponential_breakdown):
     assert coupled == out.departure[0, -1] and uncoupled == out.bessel_departure[0, -1]
     assert out.calm_departure == np.abs(out.departure[0, :out.onset]).max()
     assert out.summary().count("\n") == 5 and "tip share over L >= 62 m" in out.summary()
+    # the table carries the summary's numbers, to the same digits
+    table = out.table().data
+    numbers = lambda text: re.findall(r"[-+]?\d+\.\d+", text)  # noqa: E731
+    assert sorted(numbers(table)) == sorted(numbers(out.summary()))
+    assert len(table.splitlines()) == 2 + 7
 
 
 def test_a_mode_that_stays_adiabatic_has_no_breakdown():
@@ -310,11 +317,41 @@ def _fit(mode, exponent, stderr=0.0001, dev=0.01, window=None, partial=False, sl
                         modal)
 
 
+def test_the_diagonals_the_laws_start_from():
+    """Reference: Eq. 8a subtracts δ_ij/2, so the beam's A_ii = 0; Eq. 36a does not, and the
+    tether's A_ii = ∫(1 - ξ) 2 sin(iπξ) iπ cos(iπξ) dξ = 1/2 (the page's sympy integral). The page
+    printed the tether's to 9 decimals and the beam's below 1e-13."""
+    assert np.abs(np.diag(ap.beam_matrices(3)[0])).max() < 1e-13
+    assert np.abs(np.diag(ap.tether_matrices(3)[0]) - 0.5).max() < 5e-10
+
+
+def test_the_slowness_is_a_constant_over_the_bessel_argument():
+    """Reference, by hand: the uniform beam's ε = (V/L) / (λ²(EI/m)^(1/2)/L²) and z = λ²(EI/m)^(1/2)
+    / (V L) (Eq. 15) give ε z = 1; the exponential beam's ε = b L² / (λ²(EI/m)^(1/2)) and z =
+    λ²(EI/m)^(1/2) / (2 b L²) (Eq. 21) give 1/2; the tether's ε = c / ω_i with ω_i = λ_i c τ / 2
+    and z = λ_i τ (Eq. 41) give 2, at every time and mode."""
+    cases = laws.runs()
+    for key, product in {("uniform", "deployment"): 1.0, ("exponential", "deployment"): 0.5,
+                         ("tether", "retrieval"): 2.0}.items():
+        case = cases[key]
+        t = np.linspace(0.0, case.t_end, 51)
+        solution = ap.Solution.of(case, t, np.ones((3, 51)), np.zeros((3, 51)))
+        measured = laws.envelope(case, solution).slowness * ap.bessel_arguments(case, t)[1]
+        assert np.abs(measured / product - 1).max() < 1e-12, key
+
+
 def test_tables_by_hand():
     cases = {("tether", "retrieval"): ap.paper_case("tether")}
     fits = {("tether", "retrieval"): (_fit(1, -0.25161, window=-0.25, partial=True),
                                       _fit(2, -0.2474, modal=True))}
     table = laws.exponent_table(cases, fits, note="note").data
+    assert laws.exponent_table(cases, fits).data.endswith(
+        "\n\n\\* fitted on the modal amplitude $a_2$: the tether's mode 2 has a node at the "
+        "midpoint.")
+    assert "\n\n" not in laws.exponent_table(cases, {key: fits[key][:1] for key in fits}).data
+    peak = laws.PeakFit(np.arange(30.0), np.ones(30), ExponentFit(-0.25123, 0.00021, 0.0, 0.0012))
+    assert laws.peak_table({("tether", "retrieval"): peak}).data.splitlines()[2] == \
+        "| tether retrieval | 30 | -0.2512 ± 0.0002 | 0.001 |"
     rows = table.splitlines()
     assert rows[2] == ("| tether | retrieval | 1 | −0.2516 ± 0.0001 | 0.010 | −0.2500 | 0.050 "
                        "| −0.25 |")

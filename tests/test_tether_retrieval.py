@@ -2,7 +2,9 @@
 order 1/2, Eq. 41 against J_1/2 and Y_1/2 in closed form, the Hankel phase shift and the modulus
 against DLMF's expansions and Nicholson's integral (mpmath quadrature), the closed form of Eq. 42
 against the package's own fit, the initial-velocity and mode studies against the linearity of
-Eq. 35, and the error summaries against differences written out by hand."""
+Eq. 35, the error summaries against differences written out by hand, the package's pieces the
+study stands on (the stiffness law, λ_i and ν_i of Eq. 40b, the shapes at the midpoint) against
+the paper's closed forms written out here, and the tables by hand."""
 
 from dataclasses import replace
 from types import SimpleNamespace
@@ -13,12 +15,17 @@ import pytest
 
 import appendage as ap
 from appendage.studies.tether_retrieval import (
+    InitialVelocity,
     asymptotic_closed_form,
+    end_table,
     envelope_exponents,
     eq40a_residual,
     eq41,
     eq41_check,
+    exponent_table,
     hankel_shift,
+    hankel_table,
+    initial_table,
     initial_velocity,
     late_amplitudes,
     modulus,
@@ -26,6 +33,7 @@ from appendage.studies.tether_retrieval import (
     without_mode,
     without_tau,
 )
+from appendage.tolerances import roundoff
 
 LAM = 65.65  # λ_1 of the paper's tether, about
 
@@ -33,6 +41,32 @@ LAM = 65.65  # λ_1 of the paper's tether, about
 @pytest.fixture(scope="module")
 def case():
     return ap.paper_case("tether")
+
+
+def test_the_stiffness_and_the_bessel_parameters_of_eqs_36c_40b(case):
+    # C_ii = 3 m_s Ω² i²π² / (ρ L) (Eq. 36c with T = 3 m_s Ω² L, before Eq. 40a); λ_i =
+    # (2/c) iπΩ (3 m_s / ρ L_o)^(1/2) (Eq. 40b); ν_i = (1 + 4 h_i)^(1/2), h_i = i²π²/3 (Eq. 41)
+    ms, rho, Omega = case.system.ms, case.system.rho, case.system.Omega
+    Lo, c, n = case.schedule.L0, -case.schedule.rate_constant, case.n
+    L, i = np.array([Lo, 10_000.0, 3475.5]), np.arange(1, n + 1)
+    C = 3 * ms * Omega**2 * (i[:, None] * np.pi) ** 2 / (rho * L)
+    assert np.abs(case.system.stiffness(L, n) / C - 1).max() < 1e-14
+    nu, z, _ = hankel_shift(case, [0.0, case.t_end])
+    lam = 2 / c * i * np.pi * Omega * np.sqrt(3 * ms / (rho * Lo))
+    assert np.abs(z[:, 0] / lam - 1).max() < 1e-12
+    assert np.abs(nu / np.sqrt(1 + 4 * i**2 * np.pi**2 / 3) - 1).max() < 1e-12
+
+
+def test_the_midpoint_sees_modes_1_and_3_only(short):
+    # φ_i(1/2) = √2 sin(iπ/2): √2, 0, -√2, with the argument iπ/2 rounded by up to iπ eps/2
+    weights = np.array([float(ap.string_shape(i, 0.5)) for i in (1, 2, 3)])
+    assert abs(weights[1]) < roundoff(np.sqrt(2) * np.pi)
+    assert np.allclose(weights[[0, 2]], [np.sqrt(2), -np.sqrt(2)], rtol=0,
+                       atol=roundoff(np.sqrt(2) * 3 * np.pi))
+    # so the numerical midpoint deflection is √2 (f_1 - f_3), to the round-off of |u| ≤ 100 m
+    numerical = short.numerical
+    assert np.abs(numerical.deflection - np.sqrt(2) * (numerical.f[0] - numerical.f[2])).max() \
+        < 1e-12
 
 
 def test_the_residual_of_eq40a_vanishes_on_an_elementary_solution():
@@ -220,3 +254,38 @@ def test_the_late_amplitudes(case):
     assert spread == pytest.approx(1.9 / 2.0, rel=1e-15)
     with pytest.raises(ValueError, match="start must lie in"):
         late_amplitudes(comparison, 4.0)
+
+
+def test_the_tables_by_hand(case):
+    rows = initial_table(case).data.splitlines()
+    assert rows[2] == "| 1 | 5.000e+01 | 8.750e-03 | 8.750e-03 |"   # c/2 = 1.75e-4 /s
+    assert len(rows) == 2 + case.n
+    nu, z, shift = hankel_shift(case, [0.0, case.t_end])
+    header, _, first = hankel_table(case).data.splitlines()[:3]
+    row = first.split(" | ")
+    assert row[1:4] == [f"{z[0, 0]:.4f}", f"{np.pi**2 / 3:.4f}", f"{nu[0]:.4f}"]
+    assert row[8] == f"{shift[0, 1]:.4f} |" and header.endswith("| shift at 5000 s (rad) |")
+    rows = exponent_table([0.49924, 0.5], [3.76291, 7.3]).data.splitlines()
+    assert rows[2:] == ["| 1 | 0.49924 | -2.76291 | 1 |", "| 2 | 0.50000 | -6.30000 | 1 |"]
+    with pytest.raises(ValueError, match="one value per mode"):
+        exponent_table([0.5], [3.7, 7.3])
+    study = InitialVelocity(case, None, None, 0.1454, 0.1453, 0.008)
+    rows = study.table("c/4", "c/2").data.splitlines()
+    assert rows[2:] == ["| c/2 | 14.53 % |  |", "| c/4 | 14.54 % | 0.80 % |"]
+
+
+def test_the_error_and_end_tables_by_hand(case):
+    comparison = _hand_made(case)
+    rows = retrieval_error(comparison, [(0.0, 2.0), (2.0, 4.0)]).table().data.splitlines()
+    assert rows[0] == ("| largest / peak over | asymptotic - Bessel | Bessel - numerical "
+                       "| asymptotic - numerical | first > 1 % | first > 10 % |")
+    assert rows[2] == "| whole run (dense grid) |  |  | 15.00 % | 1 s | 3 s |"
+    assert rows[3] == "| 0–2 s (5 points) | 1.00 % | 1.00 % | 2.00 % |  |  |"
+    comparison.numerical.deflection = np.array([0.0, 0.0, 1.0, -2.0, 1.0])
+    comparison.bessel.deflection = np.array([0.0, 0.02, 0.0, -0.1, 0.05])
+    rows = end_table(comparison, 2.0).data.splitlines()
+    # at t = 4 s: numerical 1, Bessel 0.05, asymptotic -0.06; peak 2; largest |u| from t = 2 s
+    assert rows[2] == "| numerical (Eq. 35) | +1.0000 m | +0.00 % | 2.00 m |"
+    assert rows[3] == "| exact uncoupled (Eq. 41) | +0.0500 m | -47.50 % | 0.10 m |"
+    assert rows[4] == "| asymptotic (Eqs. 42-43) | -0.0600 m | -53.00 % | 0.30 m |"
+    assert f"at 4 s, L = {20_000 * np.exp(-3.5e-4 * 4):.1f} m" in rows[0]   # Eq. 37

@@ -383,6 +383,32 @@ class Breakdown:
             f"modes {numbers} at the end: coupled " + " ".join(f"{D[j, -1]:+.3f}" for j in others)
             + ", uncoupled " + " ".join(f"{Db[j, -1]:+.3f}" for j in others)])
 
+    def table(self, threshold=ADIABATIC):
+        """The account of ``summary`` as a table, a row per quantity, with the same numbers to
+        the same digits. Returns the ``markdown_table``."""
+        k, m, eps = self.mode - 1, self.mode, f"{threshold:g}"
+        D, Db, where = self.departure, self.bessel_departure, self.case.system.observed_point
+        others = [j for j in range(len(D)) if j != k]
+        numbers = ", ".join(str(j + 1) for j in others)
+        rows = [
+            [rf"mode {m} leaves $\varepsilon_{m} < {eps}$ at",
+             f"L = {self.length:.1f} m (t = {self.time:.1f} s)"],
+            [f"cycles of mode {m} from there to the end", f"{self.cycles:.2f}"],
+            [rf"at the end (L = {self.amplitude.length[-1]:.1f} m): $\varepsilon_{m}$, $z_{m}$ "
+             rf"(order $\nu_{m}$)", f"{self.amplitude.slowness[k, -1]:.3f}, "
+             f"{self.z[k, -1]:.3f} ({self.nu[k]:.3f})"],
+            [f"departure of $a_{m}$ from the law at the end: coupled, uncoupled Bessel",
+             f"{D[k, -1]:+.3f}, {Db[k, -1]:+.3f}"],
+            [rf"largest $\lvert$departure$\rvert$ of $a_{m}$ for $\varepsilon_{m} < {eps}$; for "
+             rf"$\varepsilon_{m} \ge {eps}$",
+             f"{self.calm_departure:.3f}; {self.tail_departure:.3f}"],
+            [f"exponent of mode {m}'s {where.split()[0]} share over L ≥ {self.length:.0f} m",
+             f"{self.tail.exponent:+.3f}"],
+            [f"modes {numbers} at the end: coupled; uncoupled",
+             " ".join(f"{D[j, -1]:+.3f}" for j in others) + "; "
+             + " ".join(f"{Db[j, -1]:+.3f}" for j in others)]]
+        return markdown_table([f"where mode {m} leaves the law", "measured"], rows)
+
 
 def breakdown(case, solution, bessel_times, mode=1, threshold=ADIABATIC):
     """Where ``mode`` of ``solution`` (of ``case``, which must have a Bessel closed form) leaves
@@ -438,14 +464,16 @@ def runs_table(cases, solutions):
                            r"max $\lvert dL/dt\rvert$ (m/s)"], rows)
 
 
-def exponent_table(cases, fits, note="", threshold=ADIABATIC):
+def exponent_table(cases, fits, note=None, threshold=ADIABATIC):
     """The fitted exponents as a table, a row per run and mode: the whole run's exponent ± its
     standard error (marked * where fitted on a_i L^e, ``ModeFit.on_modal``), its largest
     deviation, the exponent inside the window (blank where the window is the whole run; its
     ``threshold`` names the column), the largest slowness and the paper's law. ``fits``: {key:
-    ``fit_modes``} for the ``cases`` {key: Case}; ``note`` follows the table. Returns an
+    ``fit_modes``} for the ``cases`` {key: Case}; ``note`` follows the table (None: the one that
+    says which modes the * marks and why, as "\\* fitted on the modal amplitude $a_2$: the
+    tether's mode 2 has a node at the midpoint.", or none if no fit is marked). Returns an
     ``IPython.display.Markdown``."""
-    rows = []
+    rows, marked = [], {}
     for (name, direction), modes in fits.items():
         law = cases[name, direction].system.amplitude_exponent
         for fit in modes:
@@ -454,10 +482,33 @@ def exponent_table(cases, fits, note="", threshold=ADIABATIC):
                          + f" ± {fit.whole.stderr:.4f}" + (" *" if fit.on_modal else ""),
                          f"{fit.whole.max_deviation:.3f}", window, f"{fit.max_slowness:.3f}",
                          _signed(law, 2)])
+            if fit.on_modal:
+                point = cases[name, direction].system.observed_point.split()[0]
+                marked.setdefault((name, point), set()).add(fit.mode)
+    if note is None:
+        note = " ".join(_node_note(name, point, sorted(modes))
+                        for (name, point), modes in marked.items())
     table = markdown_table(["case", "direction", "mode", "exponent (whole run)", "max dev",
                             rf"exponent ($\varepsilon_i < {threshold:g}$)",
                             r"max $\varepsilon_i$", "expected"], rows)
     return Markdown(table.data + (f"\n\n{note}" if note else ""))
+
+
+def _node_note(name, point, modes):
+    amplitudes = ", ".join(f"$a_{m}$" for m in modes)
+    which = ", ".join(map(str, modes))
+    nodes = "has a node" if len(modes) == 1 else "have nodes"
+    return (rf"\* fitted on the modal amplitude{'s' if len(modes) > 1 else ''} {amplitudes}: the "
+            f"{name}'s mode{'s' if len(modes) > 1 else ''} {which} {nodes} at the {point}.")
+
+
+def peak_table(peaks):
+    """The model-free fits (``peak_fit``) as a table: {(case, direction): ``PeakFit``}, a row per
+    run with its number of peaks, the exponent ± its standard error (4 decimals) and the largest
+    deviation (3 decimals). Returns the ``markdown_table``."""
+    rows = [[" ".join(key), len(peak.t), f"{peak.fit.exponent:+.4f} ± {peak.fit.stderr:.4f}",
+             f"{peak.fit.max_deviation:.3f}"] for key, peak in peaks.items()]
+    return markdown_table(["run", "peaks of the deflection", "exponent", "max dev"], rows)
 
 
 def single_mode_table(pairs, label="run"):

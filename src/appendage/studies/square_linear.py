@@ -15,6 +15,10 @@ f_i'' - f_i' + D_ii f_i = 0, whose roots are 1/2 ± i (D_ii - 1/4)^(1/2). Its fu
     eq29_readings     Eq. 29, q(s) = q(0) exp(H s), under its readings, against Eq. 29 from s_0
     exact_check       Eq. 29 (``square_exact``) against a tight DOP853 integration of Eq. 7
     uncoupled_error   Eq. 31 against the numerical solution on the dense grid, and by stretches
+    end_deflections   the tip deflection at the end of the run by each route, and Eq. 31's error
+    initial_table, eigen_table, eq30_table, readings_table   tables of the initial conditions,
+                      the eigenvalues of H, Eq. 30 mode by mode and the readings of Eq. 29
+                      (``UncoupledError`` and ``EndDeflections`` render their own)
 
 With a beam's ``axial_inertia`` switch on, D gains E/4 (E = ``beam_axial_matrix``), as in
 ``square_exact``.
@@ -27,8 +31,10 @@ import numpy as np
 from scipy.linalg import expm
 
 from .. import validation
+from ..display import markdown_table
 from ..numerical import integrate
 from ..schedules import SquareLinear
+from ..shapes import cantilever_roots
 from ..systems import Beam
 from .accuracy import error_summary
 
@@ -37,6 +43,18 @@ def _check(case):
     if not isinstance(case.system, Beam) or not isinstance(case.schedule, SquareLinear):
         raise ValueError("case must be a Beam case with a SquareLinear schedule (Eq. 23), got "
                          f"{case.system!r} under {case.schedule!r}")
+
+
+def initial_table(case):
+    """The modal initial conditions of a square-linear beam ``case``, a row per mode: f_io
+    (m^(3/2)), ḟ_i(0) (m^(3/2)/s) and (c/2L_i²) f_io, the velocity with which Eq. 31 starts at zero
+    phase, each to 4 significant digits. Returns the ``markdown_table``."""
+    _check(case)
+    phase_free = case.schedule.c / (2 * case.schedule.L0**2) * case.f0
+    rows = [[i + 1, *(f"{x:.3e}" for x in values)]
+            for i, values in enumerate(zip(case.f0, case.fdot0, phase_free, strict=True))]
+    return markdown_table(["mode", "$f_{io}$ (m$^{3/2}$)", r"$\dot f_i(0)$ (m$^{3/2}$/s)",
+                           r"$(c/2L_i^2)\,f_{io}$ (m$^{3/2}$/s)"], rows)
 
 
 def eq24_matrix(case, L):
@@ -128,6 +146,31 @@ def eigen_analysis(case):
         K_min=float(np.linalg.eigvalsh((K + K.T) / 2).min()))
 
 
+def eigen_table(analysis):
+    """The eigenvalues of H by conjugate pair (an ``Eigenanalysis``) as a table: the largest real
+    part (8 decimals), abs(Im) and the uncoupled (D_ii - 1/4)^(1/2) (6 decimals, per unit of s)
+    and the relative shift between them (3 significant digits). Returns the ``markdown_table``."""
+    rows = [[i + 1, f"{analysis.real[i]:.8f}", f"{analysis.frequency[i]:.6f}",
+             f"{analysis.uncoupled[i]:.6f}", f"{analysis.shift[i]:+.2e}"]
+            for i in range(len(analysis.real))]
+    return markdown_table(["pair", r"$\mathrm{Re}\,\mu$", r"$\lvert\mathrm{Im}\,\mu\rvert$",
+                           r"$(D_{ii} - \frac14)^{1/2}$", "relative shift"], rows)
+
+
+def eq30_table(case):
+    """Eq. 30 mode by mode for a square-linear beam ``case``: λ_i (Eq. 6c), B_ii (Eq. 8b), D_ii
+    (Eq. 24), the frequency (D_ii - 1/4)^(1/2) of Eq. 31 per unit of s = ln L², and the cycles of
+    Eq. 31 over the run, (D_ii - 1/4)^(1/2) · 2 ln(L_f/L_i) / 2π. Returns the ``markdown_table``."""
+    analysis, system = eigen_analysis(case), constant_system(case)
+    _, B = case.system.matrices(case.n)
+    rows = [[i + 1, f"{lam:.6f}", f"{B[i, i]:.6f}", f"{system.D[i, i]:.6e}",
+             f"{analysis.uncoupled[i]:.6f}", f"{analysis.cycles[i]:.2f}"]
+            for i, lam in enumerate(cantilever_roots(case.n))]
+    return markdown_table(["$i$", r"$\lambda_i$", "$B_{ii}$", "$D_{ii}$",
+                           r"$(D_{ii} - \frac14)^{1/2}$", f"cycles, {case.schedule.L0:g} m to "
+                           f"{float(case.schedule.length(case.t_end)):g} m"], rows)
+
+
 _THEN = r"; then $\exp(\underline Hs)\,\tilde q(0)$"
 READINGS = {
     "origin": r"$\tilde q(0)$ the state at $s = 0$, $\exp(-\underline Hs_0)\,\tilde q(s_0)$"
@@ -167,6 +210,16 @@ def reading_states(system, s, reading):
     if reading == "printed":
         return np.einsum("kij,j->ik", expm((s - system.s_start)[:, None, None] * H.T), q)
     raise ValueError(f"reading must be one of {', '.join(map(repr, READINGS))}; got {reading!r}")
+
+
+def readings_table(readings):
+    """The readings of Eq. 29 (``eq29_readings``) as a table: each reading (``READINGS``), its
+    largest error relative to the peak ('< 10⁻¹¹' below 1e-11, round-off; else a whole percent)
+    and its tip deflection at t = 0 (m, 4 decimals). Returns the ``markdown_table``."""
+    rows = [[READINGS[key], "< 10⁻¹¹" if r.error < 1e-11 else f"{100 * r.error:.0f} %",
+             f"{r.u0:+.4f} m"] for key, r in readings.items()]
+    return markdown_table(["reading of Eq. 29", r"max $\lvert\Delta u\rvert$ / peak",
+                           "$u(L_i, 0)$"], rows)
 
 
 def eq29_readings(comparison, every=5):
@@ -216,10 +269,25 @@ class UncoupledError:
     """Eq. 31 (``comparison.asymptotic``, which is Eq. 31 exactly here) against the numerical
     solution on the dense grid: ``summary``, an ``accuracy.ErrorSummary`` labelled
     "Eq. 31 - numerical" (relative to the peak, with first times above 1 % and 10 %), and
-    ``stretches``, {(start, stop): its largest value over start <= t <= stop}."""
+    ``stretches``, {(start, stop): its largest value over start <= t <= stop}; ``schedule``, the
+    case's, for the lengths of the table."""
 
     summary: object
     stretches: dict
+    schedule: object
+
+    def table(self):
+        """The error as a table: a row for the whole run (largest value, 3 decimals of a percent,
+        where (t and L, 1 decimal) and the first times above each level (1 decimal, or 'never')),
+        then a row per stretch with its largest value. Returns the ``markdown_table``."""
+        s, levels = self.summary, list(self.summary.first)
+        where = f"{s.t_max:.1f} s (L = {float(self.schedule.length(s.t_max)):.1f} m)"
+        first = ["never" if s.first[k] is None else f"{s.first[k]:.1f} s" for k in levels]
+        rows = [["whole run", f"{100 * s.max:.3f} %", where, *first]]
+        rows += [[f"{lo:g}–{hi:g} s", f"{100 * v:.3f} %", "", *([""] * len(levels))]
+                 for (lo, hi), v in self.stretches.items()]
+        return markdown_table([f"{s.label} (dense grid)", r"max $\lvert\Delta u\rvert$ / peak",
+                               "at", *(f"first > {100 * k:g} %" for k in levels)], rows)
 
 
 def uncoupled_error(comparison, stretches, levels=(0.01, 0.10)):
@@ -239,4 +307,44 @@ def uncoupled_error(comparison, stretches, levels=(0.01, 0.10)):
                              f"{case.t_end:g} s, got ({start!r}, {stop!r})")
         keep = (summary.t >= start) & (summary.t <= stop)
         maxima[(start, stop)] = float(summary.relative[keep].max())
-    return UncoupledError(summary, maxima)
+    return UncoupledError(summary, maxima, case.schedule)
+
+
+@dataclass(frozen=True)
+class EndDeflections:
+    """The tip deflection at the end of a square-linear run by each route: ``deflection``
+    {route: u(L, t_end) (m)} and ``labels`` {route: description} for "numerical" (the
+    comparison's integrator), "dop853" (the ``ExactCheck``'s DOP853), "exact" (Eq. 29) and "eq31"
+    (Eq. 31, the comparison's asymptotic solution, which is Eq. 31 exactly here); ``eq31_error``,
+    abs(Eq. 31 - Eq. 29) / peak there; ``time`` (s) and ``length`` (m) at the end."""
+
+    deflection: dict
+    labels: dict
+    eq31_error: float
+    time: float
+    length: float
+
+    def table(self):
+        """The deflections as a table (m, 6 decimals, signed). Returns the ``markdown_table``."""
+        return markdown_table(
+            ["solution", f"tip deflection $u(L, t)$ at $t = {self.time:g}$ s, "
+                         f"$L = {self.length:g}$ m"],
+            [[self.labels[k], f"{u:+.6f} m"] for k, u in self.deflection.items()])
+
+
+def end_deflections(comparison, exact):
+    """The ``EndDeflections`` of a square-linear ``comparison`` and its ``exact_check``
+    ``exact``."""
+    case = comparison.case
+    _check(case)
+    method = comparison.numerical.method
+    routes = {
+        "numerical": (f"numerical (Eq. 7, {'Magnus' if method == 'magnus' else method})",
+                      comparison.numerical),
+        "dop853": (f"numerical (Eq. 7, DOP853, rtol {exact.rtol:.0e})", exact.numerical),
+        "exact": ("exact (Eq. 29)", comparison.exact),
+        "eq31": ("uncoupled (Eq. 31)", comparison.asymptotic)}
+    u = {k: float(solution.deflection[-1]) for k, (_, solution) in routes.items()}
+    return EndDeflections(u, {k: label for k, (label, _) in routes.items()},
+                          abs(u["eq31"] - u["exact"]) / comparison.peak, float(case.t_end),
+                          float(case.schedule.length(case.t_end)))

@@ -19,6 +19,8 @@ f_i = τ^(1/2) D_i cos(λ_i τ + Ψ_i).
     without_mode          the midpoint deflection with one mode's initial conditions removed
     retrieval_error       asymptotic - numerical on the dense grid, and each difference by stretches
     late_amplitudes       the largest |u(L/2)| of each solution over the end of the run
+    initial_table         the initial conditions as a table; hankel_table, exponent_table and
+    end_table             the page's other tables (InitialVelocity, RetrievalError: their own)
 
 (The generic residual of the Bessel closed forms of every case is ``closed_forms``'s; the checks
 here are the tether's own.)
@@ -33,6 +35,7 @@ import numpy as np
 
 from ..analytical import bessel_arguments, uncoupled
 from ..cases import Case
+from ..display import markdown_table
 from ..numerical import integrate
 from ..schedules import Exponential
 from ..systems import Tether
@@ -119,6 +122,33 @@ def hankel_shift(case, t):
     return nu, z, (4 * nu**2 - 1)[:, None] / (8 * z)
 
 
+def initial_table(case):
+    """The modal initial conditions of the tether ``case``, a row per mode: f_io (m), ḟ_i(0) (m/s)
+    and (c/2) f_io (m/s), the text's choice, each to 4 significant digits. Returns the
+    ``markdown_table``."""
+    _check(case)
+    text = -case.schedule.rate_constant / 2 * case.f0
+    rows = [[i + 1, *(f"{x:.3e}" for x in values)]
+            for i, values in enumerate(zip(case.f0, case.fdot0, text, strict=True))]
+    return markdown_table(["mode", "$f_{io}$ (m)", r"$\dot f_i(0)$ (m/s)", "$(c/2)f_{io}$ (m/s)"],
+                          rows)
+
+
+def hankel_table(case):
+    """The Bessel functions of Eq. 41 over the run, a row per mode: λ_i and h_i = i²π²/3 (Eq. 40b),
+    ν_i and ν_i², the arguments λ_i τ at the start and the end, and ``hankel_shift`` there (rad),
+    to the digits of the page. Returns the ``markdown_table``."""
+    nu, z, shift = hankel_shift(case, [0.0, case.t_end])
+    h = np.arange(1, case.n + 1) ** 2 * np.pi**2 / 3
+    end = f"{case.t_end:g} s"
+    rows = [[i + 1, f"{z[i, 0]:.4f}", f"{h[i]:.4f}", f"{nu[i]:.4f}", f"{nu[i] ** 2:.3f}",
+             f"{z[i, 0]:.3f}", f"{z[i, 1]:.3f}", f"{shift[i, 0]:.4f}", f"{shift[i, 1]:.4f}"]
+            for i in range(case.n)]
+    return markdown_table(["mode i", r"$\lambda_i$", "$h_i$", r"$\nu_i$", r"$\nu_i^2$",
+                           r"$\lambda_i\tau(0)$", rf"$\lambda_i\tau$({end})", "shift at 0 s (rad)",
+                           f"shift at {end} (rad)"], rows)
+
+
 def modulus(nu, z):
     """M_ν(z) = (J_ν(z)² + Y_ν(z)²)^(1/2) by mpmath at its current precision (an mpf): the
     envelope of every C_1 J_ν + C_2 Y_ν of unit |C_1 - i C_2|, ~ (2/πz)^(1/2) for large z."""
@@ -143,6 +173,21 @@ def envelope_exponents(case, dps=30):
             growth = tau_end * modulus(order, lam * tau_end) / modulus(order, lam)
             exponents.append(float(mpmath.log(growth) / mpmath.log(tau_end)))
     return np.array(exponents)
+
+
+def exponent_table(exponents, nu):
+    """The envelope's power of τ, a row per mode: ``exponents`` (``envelope_exponents``, 5
+    decimals) against what Eq. 42 printed with (2/πλ_iτ)^ν_i would give, 1 - ν_i (``nu``, the
+    orders), and what a prefactor (L_o/L)^(1/2) in Eq. 43 would give, 1. Returns the
+    ``markdown_table``."""
+    if np.shape(exponents) != np.shape(nu):
+        raise ValueError(f"exponents and nu must have one value per mode, got shapes "
+                         f"{np.shape(exponents)} and {np.shape(nu)}")
+    rows = [[i + 1, f"{p:.5f}", f"{1 - v:.5f}", "1"]
+            for i, (p, v) in enumerate(zip(exponents, nu, strict=True))]
+    return markdown_table(["mode", r"exact envelope of Eq. 41, $\tau^p$: $p$",
+                           r"with $(2/\pi\lambda_i\tau)^{\nu_i}$ in Eq. 42: $1 - \nu_i$",
+                           r"with a prefactor $(L_o/L)^{1/2}$ in Eq. 43"], rows)
 
 
 def asymptotic_closed_form(case, t):
@@ -174,6 +219,17 @@ class InitialVelocity:
     error: float
     reference_error: float
     motion_change: float
+
+    def table(self, label, reference="the text's"):
+        """The two initial velocities as a table: ``reference`` (the comparison's ḟ(0)) and
+        ``label`` (this one's), each with max |asymptotic - numerical| / peak, and this one's
+        change of the numerical midpoint deflection / the comparison's peak (2 decimals of a
+        percent). Returns the ``markdown_table``."""
+        return markdown_table(
+            [r"$\dot f_i(0)$", r"max $\lvert$asymptotic - numerical$\rvert$ / peak",
+             r"change of the numerical $u(L/2)$ / peak"],
+            [[reference, f"{100 * self.reference_error:.2f} %", ""],
+             [label, f"{100 * self.error:.2f} %", f"{100 * self.motion_change:.2f} %"]])
 
 
 def initial_velocity(comparison, ratio, rtol=1e-9):
@@ -224,10 +280,27 @@ class RetrievalError:
     """``dense``: an ``accuracy.ErrorSummary`` of asymptotic - numerical on the comparison's dense
     grid (relative to the peak, first times above each level); ``stretches``:
     {(start, stop): {difference: its largest value / peak over start <= t <= stop}} for each
-    difference of ``Comparison.errors`` on ``t_sampled``."""
+    difference of ``Comparison.errors`` on ``t_sampled``, of ``points`` times."""
 
     dense: object
     stretches: dict
+    points: int
+
+    def table(self):
+        """The error as a table: a row for the whole run on the dense grid (the largest
+        asymptotic - numerical and the first times above each level, whole seconds or 'never'),
+        then a row per stretch with the largest of each difference on ``t_sampled`` (``points``
+        times), 2 decimals of a percent. Returns the ``markdown_table``."""
+        d, differences = self.dense, list(next(iter(self.stretches.values())))
+        first = ["never" if d.first[k] is None else f"{d.first[k]:.0f} s" for k in d.first]
+        rows = [["whole run (dense grid)",
+                 *(f"{100 * d.max:.2f} %" if k == d.label else "" for k in differences),
+                 *first]]
+        rows += [[f"{lo:g}–{hi:g} s ({self.points} points)",
+                  *(f"{100 * v:.2f} %" for v in maxima.values()), *([""] * len(first))]
+                 for (lo, hi), maxima in self.stretches.items()]
+        return markdown_table(["largest / peak over", *differences,
+                               *(f"first > {100 * k:g} %" for k in d.first)], rows)
 
 
 def retrieval_error(comparison, stretches, levels=(0.01, 0.10)):
@@ -245,7 +318,7 @@ def retrieval_error(comparison, stretches, levels=(0.01, 0.10)):
                              f"{comparison.case.t_end:g} s, got ({start!r}, {stop!r})")
         maxima[(start, stop)] = {key: float(s.relative[(s.t >= start) & (s.t <= stop)].max())
                                  for key, s in sampled.items()}
-    return RetrievalError(error_summary(dense, levels)[label], maxima)
+    return RetrievalError(error_summary(dense, levels)[label], maxima, len(comparison.t_sampled))
 
 
 def late_amplitudes(comparison, start):
@@ -261,3 +334,25 @@ def late_amplitudes(comparison, start):
     amplitude = {k: float(np.abs(s.deflection[s.t >= start]).max()) for k, s in solutions.items()}
     spread = max(abs(amplitude[k] - amplitude["numerical"]) for k in ("Bessel", "asymptotic"))
     return amplitude, spread / amplitude["numerical"]
+
+
+_SOLUTIONS = {"numerical": "numerical (Eq. 35)", "Bessel": "exact uncoupled (Eq. 41)",
+              "asymptotic": "asymptotic (Eqs. 42-43)"}
+
+
+def end_table(comparison, start):
+    """The midpoint deflection at the end of the run by each solution: u(L/2, t_end) (m, 4
+    decimals), its difference from the numerical one / peak (2 decimals of a percent), and the
+    largest abs(u(L/2)) over t >= ``start`` (``late_amplitudes``, m, 2 decimals). Returns the
+    ``markdown_table``."""
+    amplitude, _ = late_amplitudes(comparison, start)
+    solutions = {"numerical": comparison.numerical, "Bessel": comparison.bessel,
+                 "asymptotic": comparison.asymptotic}
+    end = {k: float(s.deflection[-1]) for k, s in solutions.items()}
+    case, peak = comparison.case, comparison.peak
+    L_end = float(case.schedule.length(case.t_end))
+    rows = [[_SOLUTIONS[k], f"{u:+.4f} m", f"{100 * (u - end['numerical']) / peak:+.2f} %",
+             f"{amplitude[k]:.2f} m"] for k, u in end.items()]
+    return markdown_table(["solution", f"$u(L/2)$ at {case.t_end:g} s, L = {L_end:.1f} m",
+                           "minus numerical, / peak",
+                           rf"largest $\lvert u(L/2)\rvert$, {start:g}–{case.t_end:g} s"], rows)
