@@ -133,6 +133,18 @@ def _solve_ivp(case, t, f0, fdot0, method, rtol, atol, reached):
             None if result.success else result.message)
 
 
+def square_linear_matrices(case):
+    """(D, H) of a square-linear beam ``case``: the constant D = (EI/mc²) diag(λ⁴) - (A + B)/4
+    of Eq. 24 (plus E/4 with ``axial_inertia``) and H = [[0, 1], [-D, 1 - A]] of Eq. 28, both
+    dimensionless, n × n and 2n × 2n. The case must be a Beam under a SquareLinear schedule."""
+    n, c = case.n, case.schedule.c
+    A, B = case.system.matrices(n)
+    E, _, _ = case.system.axial_force_terms(n)
+    D = np.diag(case.system.stiffness(1.0, n)) / c**2 - (A + B) / 4.0 + E / 4.0
+    eye = np.eye(n)
+    return D, np.block([[np.zeros((n, n)), eye], [-D, eye - A]])
+
+
 def square_exact(case, t):
     """Eq. 29: the exact solution of Eq. 24 (square-linear extension of a beam, all couplings kept).
 
@@ -151,11 +163,7 @@ def square_exact(case, t):
     t = case.times(t)
     f0, fdot0 = case.initial_state()
     n, c, L0 = case.n, case.schedule.c, case.schedule.L0
-    A, B = case.system.matrices(n)
-    E, _, _ = case.system.axial_force_terms(n)
-    D = np.diag(case.system.stiffness(1.0, n)) / c**2 - (A + B) / 4.0 + E / 4.0
-    eye = np.eye(n)
-    H = np.block([[np.zeros((n, n)), eye], [-D, eye - A]])
+    _, H = square_linear_matrices(case)
     mu, V = eig(H)
     L = case.schedule.length(t)
     ds = np.log(L**2) - np.log(L0**2)

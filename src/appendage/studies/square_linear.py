@@ -32,7 +32,7 @@ from scipy.linalg import expm
 
 from .. import validation
 from ..display import markdown_table
-from ..numerical import integrate
+from ..numerical import integrate, square_linear_matrices
 from ..schedules import SquareLinear
 from ..shapes import cantilever_roots
 from ..systems import Beam
@@ -90,12 +90,9 @@ def constant_system(case):
     """The ``ConstantSystem`` of a square-linear beam ``case``."""
     _check(case)
     n, c, Li = case.n, case.schedule.c, case.schedule.L0
-    A, B = case.system.matrices(n)
-    E, _, _ = case.system.axial_force_terms(n)
-    k, _ = case.system.stiffness_law(n)
-    D = np.diag(k) / c**2 - (A + B) / 4 + E / 4
+    A, _ = case.system.matrices(n)
+    D, H = square_linear_matrices(case)
     eye = np.eye(n)
-    H = np.block([[np.zeros((n, n)), eye], [-D, eye - A]])
     return ConstantSystem(D=D, H=H, K=D + A / 2 - eye / 4, A=A,
                           q_start=np.concatenate([case.f0, Li**2 / c * case.fdot0]),
                           s_start=float(np.log(Li**2)))
