@@ -20,6 +20,7 @@ AXIAL_BEAM = ap.Beam(BEAM.EI, BEAM.m, axial_inertia=True)
 SWITCHED_TETHERS = {"tether_weight": ap.Tether(550.0, 8.3e-3, 1.16e-3, tether_weight=True),
                     "axial_inertia": ap.Tether(550.0, 8.3e-3, 1.16e-3, axial_inertia=True),
                     "both": ap.Tether(550.0, 8.3e-3, 1.16e-3, True, True)}
+ORBIT_TETHER = ap.Tether(550.0, 8.3e-3, 1.16e-3, orbit_stiffness=True)
 
 
 def switched(case, system):
@@ -339,7 +340,8 @@ def test_switches_off_are_the_paper_model(name):
     case = ap.paper_case(name)
     system = case.system
     assert system.is_paper_model
-    explicit = (ap.Tether(550.0, 8.3e-3, 1.16e-3, tether_weight=False, axial_inertia=False)
+    explicit = (ap.Tether(550.0, 8.3e-3, 1.16e-3, tether_weight=False, axial_inertia=False,
+                          orbit_stiffness=False)
                 if name == "tether" else ap.Beam(3798.0, 0.599, axial_inertia=False))
     assert system == explicit
     A, B = system.matrices(4)
@@ -355,7 +357,7 @@ def test_switches_off_are_the_paper_model(name):
 def test_stiffness_law_is_the_bare_law_with_switches():
     """Reference: the paper's bare diagonals k_i / L^p (Eqs. 8c, 36c with T = 3 ms Ω² L), which the
     switches leave unchanged."""
-    for system in SWITCHED_TETHERS.values():
+    for system in (*SWITCHED_TETHERS.values(), ORBIT_TETHER):
         for a, b in zip(system.stiffness_law(3), TETHER.stiffness_law(3), strict=True):
             np.testing.assert_array_equal(a, b)
     for a, b in zip(AXIAL_BEAM.stiffness_law(3), BEAM.stiffness_law(3), strict=True):
@@ -367,7 +369,7 @@ def test_bad_switch_values(bad):
     """Switches must be True or False: anything else is a ValueError naming the switch."""
     with pytest.raises(ValueError, match="axial_inertia"):
         ap.Beam(3798.0, 0.599, axial_inertia=bad)
-    for name in ("tether_weight", "axial_inertia"):
+    for name in ("tether_weight", "axial_inertia", "orbit_stiffness"):
         with pytest.raises(ValueError, match=name):
             ap.Tether(550.0, 8.3e-3, 1.16e-3, **{name: bad})
     assert ap.Beam(3798.0, 0.599, axial_inertia=np.True_).axial_inertia is True
@@ -399,3 +401,59 @@ def test_no_closed_form_without_tension():
                    [1.0], [0.0], 100.0)
     with pytest.raises(ValueError, match="axial_inertia"):
         ap.uncoupled(case, [0.0])
+
+
+class _Frozen:
+    """A length law held at ``L`` (L̇ = L̈ = 0): the frozen system of a given length."""
+
+    def __init__(self, L):
+        self.L = L
+
+    def relative_rates(self, time):
+        return self.L, 0.0, 0.0
+
+
+@pytest.mark.parametrize("L", [3475.5, 20_000.0])
+def test_orbit_stiffness_frozen_frequencies_are_omega_squared_plus_Omega_squared(L):
+    """Reference: the closed form. At constant L, Eq. 35 with the out-of-plane gravity gradient
+    (Hill's z̈ = -Ω² z on every element) is f̈ = -(ω_i² + Ω²) f, ω_i² = 3 ms Ω² i²π² / (ρ L):
+    K is that diagonal to round-off (a few ulps of ω_5² ≈ 0.3 1/s²), G = 0; with the switch off,
+    K is -ω_i² only."""
+    ms, rho, omega, n = 550.0, 8.3e-3, 1.16e-3, 5
+    i = np.arange(1, n + 1)
+    omega_sq = 3 * ms * omega**2 * (i * np.pi) ** 2 / (rho * L)
+    K, G = ORBIT_TETHER.coefficients(n, _Frozen(L))(0.0)
+    np.testing.assert_allclose(K, -np.diag(omega_sq + omega**2), rtol=0, atol=8 * 2.2e-16
+                               * omega_sq.max())
+    np.testing.assert_array_equal(G, 0.0)
+    K_paper, _ = TETHER.coefficients(n, _Frozen(L))(0.0)
+    np.testing.assert_allclose(K - K_paper, -omega**2 * np.eye(n), rtol=0,
+                               atol=8 * 2.2e-16 * omega_sq.max())
+    assert not ORBIT_TETHER.is_paper_model
+    np.testing.assert_array_equal(ORBIT_TETHER.tension(L, [0.0, 1.0]), TETHER.tension(L))
+
+
+def test_orbit_stiffness_solve_matches_dop853_with_the_term_by_hand():
+    """Reference: DOP853 (rtol 1e-11) of the paper's Eq. 35, coefficients of the paper's model,
+    with -Ω² f added by hand, over the paper's retrieval (5000 s, 51 times): the package's
+    solve (Magnus at rtol 1e-10) agrees to 1e-7 of the peak midpoint deflection (both errors
+    ~1e-9 of it); the paper's model differs from it by more than 1 % of the peak."""
+    paper = ap.paper_case("tether")
+    case = switched(paper, ORBIT_TETHER)
+    t = np.linspace(0.0, paper.t_end, 51)
+    n, omega = paper.n, ORBIT_TETHER.Omega
+    coefficients = TETHER.coefficients(n, paper.schedule)
+
+    def rhs(time, y):
+        K, G = coefficients(time)
+        f, fdot = y[:n], y[n:]
+        return np.concatenate([fdot, K @ f + G @ fdot - omega**2 * f])
+
+    by_hand = solve_ivp(rhs, (0.0, paper.t_end), np.concatenate([paper.f0, paper.fdot0]),
+                        method="DOP853", t_eval=t, rtol=1e-11, atol=1e-12)
+    assert by_hand.success
+    u_hand = np.sqrt(2) * np.sin(np.arange(1, n + 1) * np.pi / 2) @ by_hand.y[:n]
+    ours = ap.integrate(case, t, rtol=1e-10)
+    peak = np.abs(u_hand).max()
+    assert np.abs(ours.deflection - u_hand).max() < 1e-7 * peak
+    assert np.abs(ap.integrate(paper, t, rtol=1e-10).deflection - u_hand).max() > 1e-2 * peak

@@ -210,6 +210,12 @@ class Tether:
     (``tension``): ``tether_weight`` adds the gravity-gradient weight of the tether,
     ρ 3Ω² (L² - y²)/2; ``axial_inertia`` the reeling acceleration, -(ms + ρ (L - y)) L̈. Eq. 36c is
     then evaluated with the non-uniform T(ξ) and its T' term.
+
+    Eq. 33 is the equation of the motion out of the orbit plane (in the plane, the Coriolis load of
+    the reeling and the tilt of the tether enter as well). ``orbit_stiffness`` keeps the
+    gravity-gradient restoring force that Eq. 33 drops there: Hill's (Clohessy-Wiltshire)
+    out-of-plane equation z̈ = -Ω² z puts -ρ Ω² u on each unit length, Ω² f_i in Eq. 35 (the
+    shapes are orthonormal), so every frozen frequency becomes ω_i² + Ω².
     """
 
     ms: float
@@ -217,13 +223,14 @@ class Tether:
     Omega: float
     tether_weight: bool = False
     axial_inertia: bool = False
+    orbit_stiffness: bool = False
 
     kind: ClassVar[str] = "tether"
 
     parameters: ClassVar[dict] = {"ms": "kg", "rho": "kg/m", "Omega": "rad/s"}
     """The numbers that define a tether, with their units."""
 
-    switches: ClassVar[tuple] = ("tether_weight", "axial_inertia")
+    switches: ClassVar[tuple] = ("tether_weight", "axial_inertia", "orbit_stiffness")
 
     observed_xi: ClassVar[float] = 0.5
     """Where ``Solution.deflection`` is taken: the midpoint, ξ = y/L = 1/2."""
@@ -249,13 +256,13 @@ class Tether:
         object.__setattr__(self, "ms", validation.positive("ms", self.ms))
         object.__setattr__(self, "rho", validation.positive("rho", self.rho))
         object.__setattr__(self, "Omega", validation.positive("Omega", self.Omega))
-        for name in ("tether_weight", "axial_inertia"):
+        for name in self.switches:
             object.__setattr__(self, name, _switch(name, getattr(self, name)))
 
     @property
     def is_paper_model(self):
         """True if every switch is off (Eq. 35 with the uniform T of Eq. 40a)."""
-        return not (self.tether_weight or self.axial_inertia)
+        return not (self.tether_weight or self.axial_inertia or self.orbit_stiffness)
 
     def matrices(self, n):
         """(A, B) of Eqs. 36a, 36b: dimensionless n × n arrays."""
@@ -276,7 +283,8 @@ class Tether:
     def axial_force_terms(self, n):
         """(E, j, K0): the switches add K0 - (L̈/L)(E + diag(j) / L) to C of Eq. 35, Eq. 36c with
         T(ξ) of ``tension``. ``axial_inertia``: E of ``tether_tension_matrices`` (T ∝ 1 - ξ) and
-        j_i = (ms/ρ) i²π² (uniform -ms L̈); ``tether_weight``: K0 = (3Ω²/2) W (T ∝ 1 - ξ²).
+        j_i = (ms/ρ) i²π² (uniform -ms L̈); ``tether_weight``: K0 = (3Ω²/2) W (T ∝ 1 - ξ²);
+        ``orbit_stiffness`` adds Ω² I to K0 (the out-of-plane gravity gradient, -ρ Ω² u).
         Units: E dimensionless, j in m, K0 in 1/s²."""
         E, W = tether_tension_matrices(n)
         zero = np.zeros((n, n))
@@ -284,7 +292,10 @@ class Tether:
             j = self.ms / self.rho * (np.arange(1, n + 1) * np.pi) ** 2
         else:
             E, j = zero, np.zeros(n)
-        return E, j, 1.5 * self.Omega**2 * W if self.tether_weight else zero
+        K0 = 1.5 * self.Omega**2 * W if self.tether_weight else zero
+        if self.orbit_stiffness:
+            K0 = K0 + self.Omega**2 * np.eye(n)
+        return E, j, K0
 
     def coefficients(self, n, schedule):
         """The function t -> (K, G) of f̈ = K f + G ḟ (Eq. 35) for ``n`` modes under ``schedule``:

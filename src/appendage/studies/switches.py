@@ -44,7 +44,8 @@ SWITCHES = {
     "square": {"axial inertia": dict(axial_inertia=True)},
     "tether": {"tether weight": dict(tether_weight=True),
                "axial inertia": dict(axial_inertia=True),
-               "all": dict(tether_weight=True, axial_inertia=True)},
+               "orbit stiffness": dict(orbit_stiffness=True),
+               "all": dict(tether_weight=True, axial_inertia=True, orbit_stiffness=True)},
 }
 """The variants of each paper case: {case name: {label: the switches it turns on}}."""
 
