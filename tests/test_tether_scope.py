@@ -59,6 +59,18 @@ def test_tension_changes_are_the_radial_hill_equation():
                                                                                       abs=5e-5)
 
 
+def test_tension_ratio_at_rest_and_at_the_tilt():
+    """Property: at rest on the local vertical the ratio is 1 - c²/3Ω²; resting at the tilt it is
+    1 + the sum of ``tension_changes`` (cos² θ_e - c²/3Ω²), to 1e-12."""
+    t = np.linspace(0.0, 100.0, 3)
+    vertical = scope.Libration(t=t, theta=np.zeros(3), theta_dot=np.zeros(3), length=t)
+    np.testing.assert_allclose(scope.tension_ratio(CASE, vertical), 1 - C**2 / (3 * OMEGA**2),
+                               rtol=1e-12)
+    at_tilt = scope.libration(CASE, t, float(scope.tilt(CASE)))
+    np.testing.assert_allclose(scope.tension_ratio(CASE, at_tilt),
+                               1 + sum(scope.tension_changes(CASE)), rtol=1e-9)
+
+
 def test_libration_rests_at_the_tilt():
     """Started at θ_e with θ̇ = 0, the libration stays there over the whole run (DOP853 at rtol
     1e-11: drift < 1e-8 rad); started 0.01 rad away it does not (control: > 0.01 rad)."""

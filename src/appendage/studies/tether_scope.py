@@ -26,17 +26,21 @@ whose own mass the tension and the libration neglect):
   gravity gradient's transverse part 3ρΩ² y sin θ_e cos θ_e = 2ρΩc y, a load 2ρΩcL(1 - y/L)
   that bows the midpoint by ρcL²/(24 m_s Ω) under T = 3 m_s Ω² L (``coriolis_bow``).
 
-``orbit_stiffness_effect`` measures what the out-of-plane term does to the paper's retrieval.
+``orbit_stiffness_effect`` measures what the out-of-plane term does to the paper's retrieval;
+``scope_table`` and ``libration_figure`` present the in-plane numbers.
 """
 
 from dataclasses import dataclass
 
+import matplotlib.pyplot as plt
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from .. import validation
 from ..cases import Solution
+from ..display import markdown_table
 from ..envelopes import modal_frequency
+from ..figures import CYCLE, DPI, STYLE, percent
 from ..numerical import integrate
 from ..schedules import Exponential
 from ..systems import Tether
@@ -124,6 +128,15 @@ def libration_amplitude(case, run):
     return np.hypot(delta, (run.theta_dot + rate * delta) / omega_d)
 
 
+def tension_ratio(case, run):
+    """T / (3 m_s Ω² L) at the subsatellite along the ``Libration`` ``run`` (paper's mass model):
+    [(θ̇ + Ω)² - Ω² + 3Ω² cos² θ - L̈/L] / 3Ω², the radial Hill equation (module docstring)."""
+    _check(case)
+    omega, rate = case.system.Omega, case.schedule.rate_constant
+    return ((run.theta_dot + omega) ** 2 - omega**2 + 3.0 * omega**2 * np.cos(run.theta) ** 2
+            - rate**2) / (3.0 * omega**2)
+
+
 def libration_growth(case, offset=1e-3, samples=201):
     """The factor by which a small libration (θ(0) = θ_e + ``offset``, θ̇(0) = 0) grows over the
     run of ``case``, measured on the nonlinear libration (``libration``, paper's mass model):
@@ -182,3 +195,48 @@ def orbit_stiffness_effect(case, t, rtol=1e-10, late=1000.0):
                           largest=largest_difference(stiff, paper),
                           amplitude=float(np.expm1(drift.amplitude[-1])),
                           phase=float(drift.phase[-1]), late_peak=float(peaks[1] / peaks[0] - 1))
+
+
+def scope_table(case, growth, swing):
+    """The page's table of the in-plane effects on ``case``: each effect, its closed form, its value
+    at the start of the run and, where an ODE gives it, the DOP853 measurement (``growth`` from
+    ``libration_growth``; ``swing``, a ``Libration`` started at rest on the local vertical)."""
+    theta = np.degrees(tilt(case, [0.0, case.t_end], tether_mass=True))
+    tilt_part, reeling = tension_changes(case)
+    L_end = float(case.schedule.length(case.t_end))
+    rows = [
+        ["tilt θₑ of the libration's equilibrium", "½ asin(4c/3Ω)",
+         f"{np.degrees(float(tilt(case))):.1f}°",
+         f"rests there (with the tether's mass: {theta[0]:.1f}° → {theta[1]:.1f}°)"],
+        ["tension at the subsatellite, tilt", "−sin² θₑ", percent(tilt_part), ""],
+        ["tension at the subsatellite, reeling", "−c²/3Ω²", percent(reeling), ""],
+        ["growth of a small libration over the run", "e^(c t_end) = L_o/L",
+         f"× {case.schedule.L0 / L_end:.2f}", f"× {growth:.2f}"],
+        ["libration started at rest on the local vertical", "", "",
+         f"largest {np.degrees(np.abs(swing.theta).max()):.0f}°"],
+        ["midpoint bow by the Coriolis load", "ρcL²/(24 m_s Ω)",
+         f"{coriolis_bow(case):.0f} m", f"{coriolis_bow(case, L_end):.1f} m at the end"],
+    ]
+    return markdown_table(["effect (in the orbit plane)", "closed form", "at 20 km",
+                           "measured, or over the run"], rows)
+
+
+def libration_figure(case, runs):
+    """The page's figure: the libration angle θ (°) against t (s) for each ``Libration`` of
+    ``runs`` ({label: run}), with the equilibrium tilt θₑ of the paper's mass model dotted."""
+    with plt.rc_context(STYLE):
+        return _draw_libration(case, runs)
+
+
+def _draw_libration(case, runs):
+    fig, ax = plt.subplots(figsize=(7.0, 3.4), layout="constrained", dpi=DPI)
+    for (label, run), (color, style) in zip(runs.items(), CYCLE, strict=False):
+        ax.plot(run.t, np.degrees(run.theta), color=color, linestyle=style, linewidth=1.4,
+                label=label)
+    ax.axhline(np.degrees(float(tilt(case))), color="0.4", linestyle=":", linewidth=1.0,
+               label="equilibrium tilt $\\theta_e$")
+    ax.set_xlabel("time $t$ (s)", fontsize=10)
+    ax.set_ylabel("libration angle $\\theta$ (°)", fontsize=10)
+    ax.tick_params(labelsize=10)
+    fig.legend(loc="outside lower center", ncol=3, fontsize=10, frameon=False)
+    return fig
