@@ -1,6 +1,8 @@
 """The tether's scope (``studies.tether_scope``): the in-plane tilt, tension, libration and bow of
 the paper's retrieval, and the out-of-plane orbit stiffness, each against an independent route."""
 
+import matplotlib.pyplot as plt
+import matplotlib.text
 import numpy as np
 import pytest
 from scipy.integrate import quad, solve_bvp
@@ -139,3 +141,31 @@ def test_orbit_stiffness_effect_against_the_adiabatic_estimates():
     with pytest.raises(ValueError, match="paper's model"):
         scope.orbit_stiffness_effect(ap.Case(ap.Tether(MS, RHO, OMEGA, orbit_stiffness=True),
                                              CASE.schedule, CASE.f0, CASE.fdot0, CASE.t_end), t)
+
+
+def test_scope_table_rows():
+    """Hand-computed values in the page's table: the tilt 11.9°, the tension -4.2 % and -3.0 %,
+    the closed-form growth × 5.75 beside the one given, the bow 76 m, and the largest swing of
+    the ``Libration`` given (here a hand-made one reaching 0.5 rad = 29°)."""
+    t = np.array([0.0, 1.0])
+    swing = scope.Libration(t=t, theta=np.array([0.0, -0.5]), theta_dot=np.zeros(2), length=t)
+    table = scope.scope_table(CASE, 5.7494, swing).data
+    for text in ("| 11.9° |", "| −4.2 % |", "| −3.0 % |", "| × 5.75 | × 5.75 |", "| 76 m |",
+                 "largest 29°", "12.4° → 12.0°"):
+        assert text in table, text
+
+
+def test_libration_figure_reads_at_display_size():
+    """The book's figure rules: at most 8.5 in wide, every text ≥ 9 pt, both axes labelled, one
+    curve per run plus the tilt's line."""
+    t = np.linspace(0.0, CASE.t_end, 11)
+    runs = {"on the vertical": scope.libration(CASE, t, 0.0),
+            "at the tilt": scope.libration(CASE, t, float(scope.tilt(CASE)))}
+    fig = scope.libration_figure(CASE, runs)
+    fig.canvas.draw()
+    (ax,) = fig.axes
+    assert fig.get_figwidth() <= 8.5 and ax.get_xlabel() and ax.get_ylabel()
+    assert len(ax.get_lines()) == 3
+    texts = [text for text in fig.findobj(matplotlib.text.Text) if text.get_text()]
+    assert texts and min(text.get_fontsize() for text in texts) >= 9
+    plt.close(fig)
