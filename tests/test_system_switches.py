@@ -256,7 +256,8 @@ def diagonal_ode(case, t):
 # Closed forms with switches on, and the windows over which they are checked: the exponential beam
 # from L = 20 m, where z_i = β_ie τ_e falls from 48 to 0.6 (mode 1) in 300 s; the paper's square
 # case over 10 s; the paper's tether retrieval over the whole 5000 s; a tether with its weight
-# retrieved at c = 2.5e-3 1/s (c² > 6Ω² W_ii / (1 + 4h_i) for modes 1-3: real orders) for 500 s.
+# retrieved at c = 2.5e-3 1/s (c² > 6Ω² W_ii / (1 + 4h_i) for modes 1-3: real orders) for 500 s,
+# and one with the orbit stiffness at the same rate (ν_i² = 1 + 4h_i - 4(Ω/c)² > 0).
 SWITCHED_CLOSED_FORMS = {
     "exponential beam": (ap.Case(AXIAL_BEAM, ap.Exponential(20.0, 7.29e-3), [0.2, 0.03, 0.007],
                                  [0.0, 0.1, -0.05], 300.0), 300.0),
@@ -266,6 +267,9 @@ SWITCHED_CLOSED_FORMS = {
     "fast tether retrieval with weight": (
         ap.Case(SWITCHED_TETHERS["tether_weight"], ap.Exponential(20_000.0, -2.5e-3),
                 [50.0, 10.0, 2.0], [0.0625, 0.0125, -0.0025], 500.0), 500.0),
+    "fast tether retrieval with orbit stiffness": (
+        ap.Case(ORBIT_TETHER, ap.Exponential(20_000.0, -2.5e-3),
+                [50.0, 10.0, 2.0], [0.0625, 0.0125, -0.0025], 500.0), 500.0),
 }
 
 
@@ -273,7 +277,8 @@ SWITCHED_CLOSED_FORMS = {
 def test_switched_closed_forms_solve_the_switched_uncoupled_ode(name):
     """Reference: ``diagonal_ode`` (the diagonal of the switched Eq. 7 / 35), 41 times. The closed
     form with modified orders (exponential beam ν = (B_ii + E_ii)^½/2; square D_ii + E_ii/4;
-    tether h_i + E_ii and 3Ω² - c²; tether weight ν² - 6(Ω/c)² W_ii) agrees to 1e-8 of each
+    tether h_i + E_ii and 3Ω² - c²; tether weight ν² - 6(Ω/c)² W_ii; orbit stiffness
+    ν² - 4(Ω/c)²) agrees to 1e-8 of each
     mode's peak (measured ≤ 1.2e-10); the paper's closed form misses the switched ODE by 0.27,
     0.13, 2.0 and 0.62 of the peak (tolerance 0.01)."""
     case, stop = SWITCHED_CLOSED_FORMS[name]
@@ -283,7 +288,7 @@ def test_switched_closed_forms_solve_the_switched_uncoupled_ode(name):
     assert np.all(relative_error(solution.f, f) < 1e-8)
     assert np.all(relative_error(solution.fdot, fdot) < 1e-8)
     paper_model = dataclasses.replace(case.system, **{
-        name: False for name in ("axial_inertia", "tether_weight") if hasattr(case.system, name)})
+        name: False for name in case.system.switches})
     paper = ap.uncoupled(switched(case, paper_model), t)
     assert relative_error(paper.f, f).max() > 1e-2
 
@@ -392,6 +397,17 @@ def test_no_closed_form_with_tether_weight(name):
     with pytest.raises(ValueError, match="tether_weight"):
         ap.bessel_arguments(case, [0.0])
     assert np.all(np.isfinite(ap.integrate(case, np.linspace(0.0, 100.0, 11)).deflection))
+
+
+def test_no_closed_form_with_orbit_stiffness():
+    """The orbit stiffness Ω² on Table 2's retrieval makes the order of Eq. 40a imaginary,
+    ν_1² = 1 + 4π²/3 - 4 (Ω/c)² (written out): uncoupled says so, naming the switch, where it
+    would otherwise return the paper's form unchanged."""
+    case = switched(ap.paper_case("tether"), ORBIT_TETHER)
+    order = 1 + 4 * np.pi**2 / 3 - 4 * (1.16e-3 / 3.5e-4) ** 2
+    with pytest.raises(ValueError, match=f"orbit_stiffness=True .* nu_1\\^2 = {order:.4g} "):
+        ap.uncoupled(case, [0.0])
+    assert not ap.closed_form(case).available
 
 
 def test_no_closed_form_without_tension():

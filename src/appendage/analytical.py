@@ -33,6 +33,8 @@ E = ``beam_axial_matrix`` or the E of ``tether_tension_matrices``, E_ii = i²π�
   imaginary for Table 2 (ν_1² = -387): no closed form (ValueError). It is real only for
   c² > 6Ω² W_ii / (1 + 4h_i) (→ 3Ω² for high modes), a retrieval so fast that its own inertia,
   ms c² L, would slacken the tether (``axial_inertia``).
+- ``Tether(orbit_stiffness=True)``: the out-of-plane gravity gradient adds Ω² to K0_ii, so
+  ν_i² = 1 + 4h_i - 4 (Ω/c)²: imaginary for Table 2 too (ν_1² ≈ -30), no closed form.
 """
 
 import warnings
@@ -104,23 +106,23 @@ def _exponential_beam(case, n):
 def _exponential_tether(case, n):
     """Eq. 41: f_i = τ Z_ν(λ_i τ), τ = (L_o/L)^(1/2) (Eq. 38), λ_i = (2/c) iπΩ (3 ms / ρ L_o)^(1/2)
     (Eq. 40b), ν = (1 + 4 h_i)^(1/2) with h_i = B_ii - A_ii = i²π²/3; with ``axial_inertia``
-    (L̈/L = c²), 3 ms Ω² - ms c² in λ_i and h_i + E_ii; with ``tether_weight``, ν² less
-    (4/c²)(3Ω²/2) W_ii (see the module docstring)."""
+    (L̈/L = c²), 3 ms Ω² - ms c² in λ_i and h_i + E_ii; with ``tether_weight`` or
+    ``orbit_stiffness``, ν² less (4/c²) K0_ii (K0 of ``axial_force_terms``: (3Ω²/2) W_ii, Ω²; see
+    the module docstring)."""
     A, B = case.system.matrices(n)
     E, j, K0 = case.system.axial_force_terms(n)
     s = case.schedule
     c, L0 = -s.rate_constant, s.L0
-    order = 1.0 + 4.0 * (np.diag(B) - np.diag(A) + np.diag(E))
-    if case.system.tether_weight:
-        order = order - 4.0 / c**2 * np.diag(K0)
-        if np.any(order <= 0):
-            bad = int(np.argmax(order <= 0))
-            raise ValueError(f"tether_weight=True leaves no closed form here: the tether's weight "
-                             f"adds the length-independent stiffness (3 Omega^2 / 2) W_ii to "
-                             f"Eq. 40a, whose Bessel order becomes nu_{bad + 1}^2 = "
-                             f"{order[bad]:.4g} < 0 (real only for a retrieval rate c^2 > "
-                             f"6 Omega^2 W_ii / (1 + 4 h_i); see the module docstring); use "
-                             f"integrate")
+    order = 1.0 + 4.0 * (np.diag(B) - np.diag(A) + np.diag(E)) - 4.0 / c**2 * np.diag(K0)
+    if np.any(order <= 0):
+        bad = int(np.argmax(order <= 0))
+        on = " and ".join(f"{name}=True" for name in ("tether_weight", "orbit_stiffness")
+                          if getattr(case.system, name))
+        raise ValueError(f"{on} leaves no closed form here: the length-independent stiffness "
+                         f"K0_ii (tether weight (3 Omega^2 / 2) W_ii, orbit stiffness Omega^2) "
+                         f"makes the Bessel order of Eq. 40a nu_{bad + 1}^2 = {order[bad]:.4g} "
+                         f"< 0 (real only for a retrieval rate c^2 > 4 K0_ii / (1 + 4 h_i)); "
+                         f"use integrate")
     k = case.system.stiffness_law(n)[0] - c**2 * j
     if np.any(k <= 0):
         raise ValueError(f"axial_inertia with c = {c:g} 1/s leaves no tension: the uniform part "
@@ -355,7 +357,8 @@ def uncoupled(case, t, form="bessel", library="scipy", progress=False):
     ``AsymptoticValidityWarning`` naming each mode whose Bessel argument z falls during the run
     below ``asymptotics.threshold_argument``, where the form errs by more than 10 %, saying when
     and by how much. With a system's switches on, the orders the module docstring derives;
-    ``Tether(tether_weight=True)`` has a closed form only for a very fast retrieval. A case
+    ``Tether(tether_weight=True)`` or ``Tether(orbit_stiffness=True)`` has a closed form only for
+    a very fast retrieval. A case
     without a closed form is a ValueError with ``closed_form(case).reason``.
 
     ``library``: how the Bessel functions are evaluated: "scipy" (scipy.special, the default:
