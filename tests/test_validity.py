@@ -3,6 +3,7 @@ written out here, the design group Π against its formulas evaluated by hand, th
 closed forms' own smallest arguments on cases beyond the paper's, and the design limits against
 the error of the large-argument form itself."""
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -46,9 +47,15 @@ def test_design_group_by_hand():
         3.5e-4 * np.sqrt(8.3e-3 * 20_000 / 1650) / 1.16e-3, rel=1e-12)
 
 
+FULLER = {f"{name}, axial inertia": validity.with_axial_inertia(ap.paper_case(name))
+          for name in ("exponential", "tether")}
+"""The paper's cases whose orders (and, for the tether, tension) axial inertia changes."""
+
+
 @pytest.mark.parametrize("case", [ap.paper_case("uniform"), ap.paper_case("exponential"),
-                                  ap.paper_case("tether"), EXAMPLE, *OTHERS.values()],
-                         ids=["uniform", "exponential", "tether", "example", *OTHERS])
+                                  ap.paper_case("tether"), EXAMPLE, *OTHERS.values(),
+                                  *FULLER.values()],
+                         ids=["uniform", "exponential", "tether", "example", *OTHERS, *FULLER])
 def test_the_rule_gives_the_smallest_arguments(case):
     """s_i / Π is the smallest Bessel argument of each mode (``bessel_arguments``), to
     round-off, whichever way the length moves."""
@@ -76,15 +83,129 @@ def test_mode_range_error_and_threshold():
     assert ap.large_argument_error(mode.nu, mode.threshold) == pytest.approx(0.10, rel=1e-6)
 
 
+def _mpmath_error(nu, z):
+    """ε(ν, z) from mpmath's Hankel function at 30 digits (DLMF 10.17.5's leading term)."""
+    with mpmath.workdps(30):
+        exact = mpmath.hankel1(nu, z)
+        leading = mpmath.sqrt(2 / (mpmath.pi * z)) * mpmath.expj(z - nu * mpmath.pi / 2
+                                                                 - mpmath.pi / 4)
+        return float(abs(exact - leading) / abs(exact))
+
+
+def _mpmath_orders(n=3):
+    """ν_i = (B_ii + E_ii)^(1/2) / 2 of the exponential beam with axial inertia, B_ii and E_ii
+    (Eqs. 8a, 8b; E_ij = ∫ (1 - ξ) φ̂_i' φ̂_j' dξ) by mpmath quadrature of the cantilever shapes
+    written out (Eq. 6a), independent of ``matrices``."""
+    orders = []
+    with mpmath.workdps(25):
+        for lam in ap.cantilever_roots(n):
+            lam = mpmath.findroot(lambda x: 1 + mpmath.cosh(x) * mpmath.cos(x), lam)
+            sigma = (mpmath.sinh(lam) - mpmath.sin(lam)) / (mpmath.cosh(lam) + mpmath.cos(lam))
+
+            def phi(x, lam=lam, sigma=sigma):
+                return (mpmath.cosh(lam * x) - mpmath.cos(lam * x)
+                        - sigma * (mpmath.sinh(lam * x) - mpmath.sin(lam * x)))
+
+            def dphi(x):
+                return mpmath.diff(phi, x)
+
+            norm = mpmath.quad(lambda x: phi(x) ** 2, [0, 1])
+            A = mpmath.quad(lambda x: (1 - x) * phi(x) * dphi(x), [0, 1]) / norm - 0.5
+            B = A + mpmath.quad(lambda x: (1 - x) ** 2 * dphi(x) ** 2, [0, 1]) / norm - 0.25
+            E = mpmath.quad(lambda x: (1 - x) * dphi(x) ** 2, [0, 1]) / norm
+            orders.append(float(mpmath.sqrt(B + E) / 2))
+    return np.array(orders)
+
+
+def test_axial_inertia_orders_and_limits_against_mpmath():
+    """The exponential beam with axial inertia: its orders against mpmath quadrature of the
+    shapes (0.7204, 1.7843, 3.1180, as the independent re-derivation of issue 15 found), and at
+    each limit Π the error of the asymptotic form, by mpmath's Hankel function at the smallest
+    argument λ_i² / Π, equals the tolerance. The issue's mode-1 limits: 10 %, 8.22 -> 3.04;
+    5 %, 3.28 -> 1.37."""
+    paper_case = ap.paper_case("exponential")
+    case = validity.with_axial_inertia(paper_case)
+    nu, _ = ap.bessel_arguments(case, [0.0])
+    assert nu == pytest.approx(_mpmath_orders(), rel=1e-8)
+    assert nu == pytest.approx([0.7204, 1.7843, 3.1180], abs=6e-5)
+    tolerances = (0.01, 0.05, 0.10)
+    limits, s = validity.design_limits(case, tolerances), validity.mode_numbers(case)
+    for i in range(3):
+        for j, tolerance in enumerate(tolerances):
+            assert _mpmath_error(nu[i], s[i] / limits[i, j]) == pytest.approx(tolerance, 1e-6)
+    paper = validity.design_limits(paper_case, (0.05, 0.10))[0]
+    assert np.round(paper, 2).tolist() == [3.28, 8.22]
+    assert np.round(limits[0, 1:], 2).tolist() == [1.37, 3.04]
+
+
+def test_buckling_group_is_greenhill():
+    """Π_cr = 2 (7.837347)^(1/2) = 5.60 (Greenhill's q L³/EI, as re-derived in issue 15), and a
+    deployment that ends at ``buckling.buckling_length`` has exactly that Π; no limit for the
+    laws that do not compress the beam."""
+    from appendage.studies.buckling import buckling_length
+
+    case = ap.paper_case("exponential")
+    assert validity.buckling_group(case) == pytest.approx(2 * np.sqrt(7.837347), abs=1e-6)
+    b = case.schedule.rate_constant
+    t_cr = np.log(buckling_length(case.system, b) / case.schedule.L0) / b
+    at_buckling = ap.Case(case.system, case.schedule, case.f0, case.fdot0, t_cr)
+    assert validity.design_group(at_buckling) == pytest.approx(validity.buckling_group(case),
+                                                               rel=1e-12)
+    for name in ("uniform", "square", "tether"):
+        assert validity.buckling_group(ap.paper_case(name)) is None
+
+
+def test_tether_axial_inertia_group():
+    """With the reeling acceleration the uniform tension is ms (3Ω² - c²) L: Π grows by
+    (1 - c²/3Ω²)^(-1/2), written out with Table 2's numbers."""
+    c, Omega = 3.5e-4, 1.16e-3
+    assert validity.design_group(FULLER["tether, axial inertia"]) == pytest.approx(
+        validity.design_group(ap.paper_case("tether")) / np.sqrt(1 - c**2 / (3 * Omega**2)),
+        rel=1e-12)
+
+
+def test_design_check_of_the_paper_cases():
+    """The paper's exponential case (Π = 4.10): mode 3 fails at 10 % in its own model, every mode
+    with axial inertia (mode 1's limit 3.04 < 4.10), and the check says so and names buckling;
+    the uniform case has L̈ = 0: the same verdict, no caution."""
+    check = validity.design_check(ap.paper_case("exponential"))
+    assert check.failing == (3,) and check.fuller_failing == (1, 2, 3) and check.changed
+    text = check.sentences()
+    assert len(text) == 3 and text[1].startswith("caution: with axial inertia")
+    assert "buckles" in text[2] and "stays below it" in text[2]
+    uniform = validity.design_check(ap.paper_case("uniform"))
+    assert not uniform.changed and uniform.buckling is None and len(uniform.sentences()) == 1
+    assert validity.design_check(FULLER["exponential, axial inertia"]).fuller_limits is None
+
+
+def test_design_check_counts_started_modes_only():
+    """A mode at rest stays at rest (uncoupled): only mode 1 started, the paper's model passes,
+    the fuller model fails mode 1."""
+    case = ap.paper_case("exponential")
+    alone = ap.Case(case.system, case.schedule, [case.f0[0], 0, 0], [case.fdot0[0], 0, 0],
+                    case.t_end)
+    check = validity.design_check(alone)
+    assert check.failing == () and check.fuller_failing == (1,)
+
+
+def test_beyond_buckling_is_said():
+    case = ap.paper_case("exponential")
+    longer = ap.Case(case.system, case.schedule, case.f0, case.fdot0, 650.0)
+    assert "caution: the beam buckles" in validity.design_check(longer).sentences()[-1]
+
+
 def test_tables():
     marked = {"example": validity.mode_ranges(EXAMPLE)}
     lines = validity.validity_table(marked).data.splitlines()
     assert len(lines) == 2 + 3
     assert lines[2] == "| example | 1 | 0.869 | 39.7 | 595.6 | 0.6 % | 2.39 |"
     design = validity.design_table({"uniform": ap.paper_case("uniform")}).data.splitlines()
-    assert design[0] == ("| law | mode | Π ≤ (1 %) | Π ≤ (5 %) | Π ≤ (10 %) "
-                         "| Π of the paper's case |")
-    assert design[2].startswith("| uniform beam | 1 |") and design[3].startswith("|  | 2 |")
+    assert design[0] == ("| law | model | mode | Π ≤ (1 %) | Π ≤ (5 %) | Π ≤ (10 %) "
+                         "| Π of the paper's case | Π at buckling |")
+    assert design[2].startswith("| uniform beam | paper's | 1 |")
+    assert design[3].startswith("|  |  | 2 |")
+    exponential = validity.design_table({"e": ap.paper_case("exponential")}).data.splitlines()
+    assert exponential[2].endswith("| 8.22 † | 4.1 | 5.6 |")   # beyond buckling: marked
 
 
 def test_no_rule_without_a_bessel_form():

@@ -203,7 +203,9 @@ def _checks(report, omega, amplitude):
 
 
 def _validity(report, nu, z):
-    """Whether the closed forms hold: the smallest Bessel argument, the warning, the differences."""
+    """Whether the closed forms hold: the smallest Bessel argument, the warning, the design rule
+    in the case's model and with axial inertia where that changes the verdict, the buckling
+    limit of an exponential beam (``studies.validity.design_check``), the differences."""
     comparison = report.comparison
     if comparison is None:
         return [f"the paper's closed forms do not apply: {report.closed_form.reason}"]
@@ -239,6 +241,9 @@ def _validity(report, nu, z):
                      f"at or below {100 * errors.max():.3g} % (threshold "
                      f"{100 * ASYMPTOTIC_TOLERANCE:g} %)")
     lines += [f"warning (AsymptoticValidityWarning): {message}" for message in report.warnings]
+    from .studies.validity import design_check  # the design rule, its fuller model, buckling
+
+    lines += design_check(report.case).sentences()
     for key, error in comparison.errors().items():
         lines.append(f"max |{key}| over the run: {100 * error.max() / comparison.peak:.3g} "
                      f"% of the peak deflection")

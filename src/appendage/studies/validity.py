@@ -13,18 +13,32 @@ closed form:
 - exponential tether (Eq. 41, z_i = λ_i (L_o/L)^(1/2), λ_i of Eq. 40b):
   Π = abs(c) (ρ L_max / 3 m_s)^(1/2) / Ω.
 
-The orders ν_i of the paper's model do not depend on the parameters, so mode i's asymptotic form
-stays within a tolerance wherever Π ≤ s_i / z*(ν_i, tolerance) (``threshold_argument``)."""
+The orders ν_i do not depend on the parameters, so mode i's asymptotic form stays within a
+tolerance wherever Π ≤ s_i / z*(ν_i, tolerance) (``threshold_argument``). The orders are those of
+the model the case's system chose (``analytical``'s module docstring): the paper's, or with
+``axial_inertia`` the exponential beam's ν_i = (B_ii + E_ii)^(1/2) / 2 (0.7204, 1.7843, 3.1180
+against the paper's 0.3553, 1.0109, 1.8665), which shrink its limits 2-4×, and the tether's
+(1 + 4 h_i + 4 E_ii)^(1/2), whose reeling acceleration also lowers the tension: its Π is divided
+by (1 - c²/3Ω²)^(1/2). ``design_check`` applies the rule in the case's model and in the fuller one
+(``with_axial_inertia``), says where the two verdicts differ, and names the buckling limit of
+the exponential beam: the axial inertia m L̈ = m b² L compresses it, and it buckles at
+m b² L⁴ / EI = 7.837 (Greenhill, ``buckling.greenhill_load``), Π_cr = 2 (7.837)^(1/2) = 5.60,
+whichever model is solved.
+"""
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..analytical import bessel_arguments, closed_form
-from ..asymptotics import large_argument_error, threshold_argument
+from ..asymptotics import ASYMPTOTIC_TOLERANCE, large_argument_error, threshold_argument
 from ..display import markdown_table
 from ..figures import percent
+from ..schedules import Exponential
 from ..shapes import cantilever_roots
+from ..systems import Beam
+from .buckling import buckling_length, greenhill_load
 
 
 @dataclass(frozen=True)
@@ -84,8 +98,10 @@ def _exponential_beam(case):
 
 def _exponential_tether(case):
     system = case.system
-    return (abs(case.schedule.rate_constant)
-            * np.sqrt(system.rho * _longest(case) / (3 * system.ms)) / system.Omega)
+    c = case.schedule.rate_constant
+    tension = 1 - c**2 / (3 * system.Omega**2) if system.axial_inertia else 1.0
+    return (abs(c) * np.sqrt(system.rho * _longest(case) / (3 * system.ms * tension))
+            / system.Omega)
 
 
 _GROUPS = {"15": _uniform_beam, "21": _exponential_beam, "41": _exponential_tether}
@@ -101,8 +117,8 @@ def _form(case):
 
 
 def design_group(case):
-    """Π of the module docstring for ``case`` (dimensionless); a ValueError for a case without a
-    Bessel closed form."""
+    """Π of the module docstring for ``case`` (dimensionless; for a tether with ``axial_inertia``,
+    divided by (1 - c²/3Ω²)^(1/2)); a ValueError for a case without a Bessel closed form."""
     return float(_GROUPS[_form(case).exact](case))
 
 
@@ -131,16 +147,127 @@ def rule_deviation(case, samples=2001):
     return float(np.abs(mode_numbers(case) / design_group(case) / z.min(axis=1) - 1).max())
 
 
+def with_axial_inertia(case):
+    """``case`` with its system's ``axial_inertia`` switch on (the fuller model of the book's page
+    "What the model leaves out"), the rest of the case kept. Returns a new ``Case``."""
+    return dataclasses.replace(case, system=dataclasses.replace(case.system, axial_inertia=True))
+
+
+def buckling_group(case):
+    """Π (module docstring) at which ``case``'s deployment buckles its beam under the beam's own
+    axial inertia, 2 (greenhill_load())^(1/2) = 5.60, for an exponential beam (L̈ = b² L
+    compresses it); None for the other laws (uniform: L̈ = 0; square-linear: L̈ < 0, tension)
+    and for a tether (dimensionless)."""
+    if isinstance(case.system, Beam) and isinstance(case.schedule, Exponential):
+        return 2 * float(np.sqrt(greenhill_load()))
+    return None
+
+
+@dataclass(frozen=True)
+class DesignCheck:
+    """The design rule applied to ``case`` at ``tolerance``: its ``group`` Π and ``limits`` (n,)
+    in the case's own model; ``fuller_limits`` (n,) and ``fuller_group`` with axial inertia on
+    (None if the case has it on already, or the fuller model has no closed form); ``buckling``,
+    the Π at which the beam buckles (``buckling_group``; None where it cannot). ``failing`` and
+    ``fuller_failing``: the started modes (1-based) whose limit Π exceeds."""
+
+    case: object
+    tolerance: float
+    group: float
+    limits: np.ndarray
+    fuller_group: float | None
+    fuller_limits: np.ndarray | None
+    buckling: float | None
+
+    @property
+    def failing(self):
+        return _failing(self.case, self.group, self.limits)
+
+    @property
+    def fuller_failing(self):
+        if self.fuller_limits is None:
+            return None
+        return _failing(self.case, self.fuller_group, self.fuller_limits)
+
+    @property
+    def changed(self):
+        """True if the fuller model fails a different set of modes."""
+        return self.fuller_limits is not None and self.fuller_failing != self.failing
+
+    def sentences(self):
+        """The check in words, for the command line's summary and the book: the rule in the
+        case's model, the fuller model's verdict where it differs ("caution: ...") and the
+        buckling limit. Returns a list of str."""
+        tol, case = f"{100 * self.tolerance:g} %", self.case
+        model = "the paper's model" if case.system.is_paper_model else "this model"
+        modes = ", ".join(f"{x:.3g}" for x in self.limits)
+        lines = [f"design rule: Π = {self.group:.3g}; the asymptotic form of modes "
+                 f"1-{len(self.limits)} stays within {tol} up to Π = {modes} in {model}"]
+        if self.changed:
+            nu, _ = bessel_arguments(with_axial_inertia(case), [0.0])
+            lines.append(
+                f"caution: with axial inertia (the switch axial_inertia) the orders are "
+                f"{', '.join(f'{v:.4g}' for v in nu)} and the {tol} limits "
+                f"{', '.join(f'{x:.3g}' for x in self.fuller_limits)}: the asymptotic form "
+                f"exceeds {tol} for {_modes(self.fuller_failing)}, against "
+                f"{_modes(self.failing)} in {model}")
+        if self.buckling is not None:
+            L_cr = buckling_length(case.system, case.schedule.rate_constant)
+            past = self.group > self.buckling
+            lines.append(
+                f"{'caution: ' if past else ''}the beam buckles under its own axial inertia at "
+                f"Π = {self.buckling:.3g} (L = {L_cr:.4g} m, Greenhill: m b² L⁴ / EI = "
+                f"{greenhill_load():.4g}); this run "
+                + ("passes it: neither closed form nor linear model holds beyond"
+                   if past else f"stays below it (Π = {self.group:.3g})"))
+        return lines
+
+
+def _failing(case, group, limits):
+    return tuple(int(i) + 1 for i in np.flatnonzero((group > limits) & case.started))
+
+
+def _modes(modes):
+    if not modes:
+        return "no mode"
+    return f"mode{'s' if len(modes) > 1 else ''} {', '.join(map(str, modes))}"
+
+
+def design_check(case, tolerance=ASYMPTOTIC_TOLERANCE):
+    """The ``DesignCheck`` of ``case`` at ``tolerance`` (default 10 %): the rule in its own model
+    and with axial inertia, and the buckling limit; a ValueError for a case without a Bessel
+    closed form."""
+    limits = design_limits(case, (tolerance,))[:, 0]
+    fuller_group = fuller_limits = None
+    if not case.system.axial_inertia:
+        fuller = with_axial_inertia(case)
+        try:
+            fuller_limits = design_limits(fuller, (tolerance,))[:, 0]
+            fuller_group = design_group(fuller)
+        except ValueError:   # the fuller model has no closed form (a slack tether)
+            fuller_limits = None
+    return DesignCheck(case=case, tolerance=tolerance, group=design_group(case), limits=limits,
+                       fuller_group=fuller_group, fuller_limits=fuller_limits,
+                       buckling=buckling_group(case))
+
+
 def design_table(cases, tolerances=(0.01, 0.05, 0.10)):
     """The design rule's table for ``cases`` ({name: case}): a row per mode with the largest Π for
-    each of ``tolerances`` (``design_limits``), and, on the first row of each law, its name and
-    the case's own Π. Returns IPython Markdown (``display.markdown_table``)."""
+    each of ``tolerances`` (``design_limits``, in the orders of the case's model), and, on the
+    first row of each case, its law and model, its own Π and the Π at which the beam buckles
+    (``buckling_group``); a limit beyond buckling is marked †. Returns IPython Markdown
+    (``display.markdown_table``)."""
     rows = []
     for case in cases.values():
+        buckling = buckling_group(case)
+        model = "paper's" if case.system.is_paper_model else "axial inertia"
         for i, limits in enumerate(design_limits(case, tolerances)):
             first = i == 0
-            rows.append([f"{case.schedule.law} {case.system.kind}" if first else "", i + 1,
-                         *(f"{x:.3g}" for x in limits),
-                         f"{design_group(case):.3g}" if first else ""])
-    return markdown_table(["law", "mode", *(f"Π ≤ ({100 * e:g} %)" for e in tolerances),
-                           "Π of the paper's case"], rows)
+            rows.append([f"{case.schedule.law} {case.system.kind}" if first else "",
+                         model if first else "", i + 1,
+                         *(f"{x:.3g}" + (" †" if buckling and x > buckling else "")
+                           for x in limits),
+                         f"{design_group(case):.3g}" if first else "",
+                         f"{buckling:.3g}" if first and buckling else ""])
+    return markdown_table(["law", "model", "mode", *(f"Π ≤ ({100 * e:g} %)" for e in tolerances),
+                           "Π of the paper's case", "Π at buckling"], rows)
