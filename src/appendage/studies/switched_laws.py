@@ -2,10 +2,11 @@
 the model leaves out".
 
 The paper's laws: the beam's tip amplitude ∝ L^(1/2) (Eqs. 16b, 22b, 32), the tether's midpoint
-amplitude ∝ L^(-1/4) (Eq. 43) (``System.amplitude_exponent``). As on the amplitude-law page, each
-mode's share of the observed deflection, a_i L^e (e = ``System.length_exponent``: u = L^e Σ f_i
-φ_i, Eqs. 5a, 34a), is fitted as a power of L while the mode is adiabatic; a_i and the slowness
-use the frequency ω_i of each model's own stiffness (``envelopes.modal_oscillation``). The WKB
+amplitude ∝ L^(-1/4) (Eq. 43) (``System.amplitude_exponent``). As on the amplitude-law page, and
+by its functions (``amplitude_laws.fit_modes``), each mode's share of the observed deflection
+(a_i L^e where the mode has a node there, e = ``System.length_exponent``: u = L^e Σ f_i φ_i,
+Eqs. 5a, 34a) is fitted as a power of L while the mode is adiabatic; a_i and the slowness use
+the frequency ω_i of each model's own stiffness (``amplitude_laws.envelope``). The WKB
 argument of that page predicts a_i ∝ L^(-A_ii) ω_i^(-1/2) for any slowly varying stiffness: fitted
 over the same samples, with the fuller model's ω_i, it is the law to expect if the new terms
 change nothing but the frequency.
@@ -17,9 +18,10 @@ import numpy as np
 
 from .. import validation
 from ..display import markdown_table
-from ..envelopes import fit_exponent, modal_oscillation
+from ..envelopes import fit_exponent
 from ..figures import number
 from ..systems import Tether
+from .amplitude_laws import envelope, fit_modes
 from .switches import ADIABATIC, FULLEST, LABELS, signed
 
 
@@ -35,23 +37,19 @@ class Exponents:
 def exponents(case, solution, at=None, adiabatic=ADIABATIC):
     """``Exponents`` of every mode of ``solution`` (of ``case``), fitted on the samples at the
     times ``at`` (default all; e.g. those evenly spaced in ln L) where the mode's slowness
-    abs(L̇/L)/ω_i is under ``adiabatic``."""
+    abs(L̇/L)/ω_i is under ``adiabatic``: ``amplitude_laws.fit_modes`` inside that window, and
+    the WKB amplitude on the same samples."""
     t = np.asarray(solution.t, dtype=float)
     use = np.ones(t.shape, bool) if at is None else np.isin(t, at)
     adiabatic = validation.positive("adiabatic", adiabatic)
-    o = modal_oscillation(case, solution)
-    n = o.amplitude.shape[0]
-    A_diag = np.diag(case.system.matrices(n)[0])
-    e = case.system.length_exponent
-    slowness = np.abs(case.schedule.rate(t)) / o.length / o.omega
-    fitted, predicted = [], []
-    for i in range(n):
-        calm = use & (slowness[i] < adiabatic)
-        share = o.amplitude[i] * o.length**e
-        wkb = o.length ** (e - A_diag[i]) * o.omega[i] ** -0.5
-        fitted.append(fit_exponent(o.length[calm], share[calm]).exponent)
-        predicted.append(fit_exponent(o.length[calm], wkb[calm]).exponent)
-    return Exponents(np.array(fitted), np.array(predicted))
+    amplitude = envelope(case, solution)
+    calm = use & (amplitude.slowness < adiabatic)
+    fits = fit_modes(case, solution, window=lambda _: calm, min_points=3)
+    A_diag = np.diag(case.system.matrices(len(fits))[0])
+    e, L = case.system.length_exponent, amplitude.length
+    predicted = [fit_exponent(L[calm[i]], (L ** (e - A_diag[i]) * amplitude.omega[i] ** -0.5)
+                              [calm[i]]).exponent for i in range(len(fits))]
+    return Exponents(np.array([fit.window.exponent for fit in fits]), np.array(predicted))
 
 
 def study(runs, adiabatic=ADIABATIC):
