@@ -428,6 +428,10 @@ def test_the_worked_example_from_the_command_line(tmp_path):
     assert run.stdout.startswith(text), "the summary is printed"
     assert "wrote " in run.stdout.splitlines()[-1]
     assert "the asymptotic form holds for every started mode" in _flat(text)
+    # the design rule, Π = V L_max / (EI/m)^(1/2) = (28/300) 30 / 1000^(1/2) = 0.0885; a uniform
+    # deployment has L̈ = 0: no axial force, no caution, no buckling
+    assert "design rule: Π = 0.0885;" in _flat(text)
+    assert "caution: with axial inertia" not in text and "buckles" not in text
     exponent = float(re.search(r"fitted exponent of that amplitude against L: (-?[0-9.]+)",
                                _flat(text)).group(1))
     assert abs(exponent - 0.5) < 0.01
@@ -474,6 +478,23 @@ def test_the_paper_exponential_case_flags_mode_3(tmp_path, capsys):
     warning = " ".join(line.strip() for line in block)
     assert "mode 3 (order nu = " in warning
     assert "mode 1 (order" not in warning and "mode 2 (order" not in warning
+    # the design rule with axial inertia: the orders (B_ii + E_ii)^(1/2)/2 = 0.7204, 1.7843, 3.1180
+    # (issue 15's independent re-derivation) make every mode err by more than 10 % at the same
+    # smallest arguments (hankel1 as above), so the summary cautions; the beam buckles at
+    # m b² L⁴ / EI = 7.837 (Greenhill), L = (7.837 EI / (m b²))^(1/4) = 174.9 m, beyond the run
+    flat = _flat(text)
+    for i, nu in enumerate((0.7204, 1.7843, 3.1180)):
+        z_min = rows[i + 1][5]
+        leading = math.sqrt(2 / (math.pi * z_min)) * np.exp(1j * (z_min - nu * math.pi / 2
+                                                                  - math.pi / 4))
+        exact = hankel1(nu, z_min)
+        assert abs(exact - leading) / abs(exact) > 0.10, f"mode {i + 1} with axial inertia"
+    assert ("caution: with axial inertia (the switch axial_inertia) the orders are 0.7204, "
+            "1.784, 3.118" in flat)
+    assert "exceeds 10 % for modes 1, 2, 3, against mode 3 in the paper's model" in flat
+    L_cr = (7.837347 * 3798.0 / (0.599 * b**2)) ** 0.25
+    assert f"buckles under its own axial inertia at Π = 5.60 (L = {L_cr:.4g} m" in flat
+    assert "this run stays below it (Π = 4.10)" in flat
 
 
 # --- command-line errors ----------------------------------------------------------------------

@@ -205,7 +205,7 @@ def test_tables():
     assert design[2].startswith("| uniform beam | paper's | 1 |")
     assert design[3].startswith("|  |  | 2 |")
     exponential = validity.design_table({"e": ap.paper_case("exponential")}).data.splitlines()
-    assert exponential[2].endswith("| 8.22 † | 4.1 | 5.6 |")   # beyond buckling: marked
+    assert exponential[2].endswith("| 8.22 † | 4.10 | 5.60 |")   # beyond buckling: marked
 
 
 def test_no_rule_without_a_bessel_form():

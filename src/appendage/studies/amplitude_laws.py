@@ -45,6 +45,10 @@ ADIABATIC = 0.1
 MIN_POINTS = 10
 """The fewest samples a window must keep for ``fit_modes`` to fit inside it."""
 
+FONT = 9
+"""The figures' smallest text (pt): 9 px or more at the book's 672-px column for figures up to
+8.5 in wide."""
+
 L_TOP = 150.0
 """The beams' final length (m), where their retractions start (Table 2)."""
 
@@ -536,15 +540,15 @@ def _handle(**style):
 def loglog_figure(cases, solutions):
     """The amplitudes of every run against L on log-log axes, a panel per case (both directions,
     deployment solid): each mode's deflection share (a_i L^e where a share vanishes), with the
-    paper's law as a dotted reference slope. ``cases``, ``solutions``: dicts by (case,
-    direction) as from ``runs`` and ``solve``. Returns the matplotlib Figure."""
+    paper's law as a dotted reference slope above every mode-1 curve. ``cases``, ``solutions``:
+    dicts by (case, direction) as from ``runs`` and ``solve``. Returns the matplotlib Figure."""
     import matplotlib.pyplot as plt
 
     from ..figures import CYCLE
 
     colours = [colour for colour, _ in CYCLE[:3]]
     names = list(dict.fromkeys(name for name, _ in cases))
-    fig, axes = plt.subplots(2, 2, figsize=(9.0, 7.5), layout="constrained")
+    fig, axes = plt.subplots(2, 2, figsize=(8.0, 7.4), layout="constrained")
     for k, (ax, name) in enumerate(zip(axes.flat, names, strict=False)):
         keys = [key for key in cases if key[0] == name]
         amplitudes = {key: envelope(cases[key], solutions[key]) for key in keys}
@@ -563,19 +567,19 @@ def loglog_figure(cases, solutions):
         anchor = amplitudes[name, "deployment"]
         L_ref = np.geomspace(anchor.length.min(), anchor.length.max(), 3)
         slope = system.amplitude_exponent
-        scale = 1.6 * series(anchor)[0, 0] / anchor.length[0] ** slope
+        scale = 1.6 * max((series(a)[0] / a.length**slope).max() for a in amplitudes.values())
         ax.loglog(L_ref, scale * L_ref**slope, color="0.2", linestyle=":", linewidth=1.6)
         ax.set_xlabel("length L (m)")
         ax.set_ylabel("modal amplitude $a_i$ (m)" if modal else "tip share $2 a_i L^{-1/2}$ (m)")
         kind = "" if modal else " beam"
-        ax.set_title(f"({'abcd'[k]}) {name}{kind}: {keys[0][1]} and {keys[1][1]}", loc="left")
+        ax.set_title(f"({'abcd'[k]}) {name}{kind}", loc="left")
     handles = [_handle(color=colours[i], marker=_MARKERS[i], markerfacecolor="none",
                        label=f"mode {i + 1}") for i in range(3)] + [
         _handle(color="black", linestyle="-", label="deployment"),
         _handle(color="black", linestyle="--", label="retraction / retrieval"),
         _handle(color="0.2", linestyle=":", linewidth=1.6,
                 label="reference slope 1/2 (beam), −1/4 (tether)")]
-    fig.legend(handles=handles, loc="outside lower center", ncol=3)
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=FONT)
     return fig
 
 
@@ -593,7 +597,7 @@ def validity_figure(broken, fits, single, title="(a) exponential deployment (Fig
     colours = [colour for colour, _ in CYCLE[:3]]
     system = broken.case.system
     exact = system.closed_forms[type(broken.case.schedule)][0]
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10.0, 4.6), layout="constrained")
+    fig, (left, right) = plt.subplots(1, 2, figsize=(8.0, 5.4), layout="constrained")
     for i in range(3):
         left.semilogx(broken.amplitude.length, broken.departure[i], color=colours[i],
                       linewidth=1.1,
@@ -602,8 +606,8 @@ def validity_figure(broken, fits, single, title="(a) exponential deployment (Fig
                       marker="osd"[i], markersize=4, markerfacecolor="none", color=colours[i],
                       label=f"mode {i + 1}, uncoupled Eq. {exact}")
     left.axvline(broken.length, color="0.3", linestyle=":", linewidth=1.0)
-    left.text(broken.length, 0.04, " $\\varepsilon_1 = 0.1$", fontsize="small", va="bottom",
-              transform=left.get_xaxis_transform())
+    left.text(broken.length, 0.96, "$\\varepsilon_1 = 0.1$ ", fontsize=FONT, va="top",
+              ha="right", transform=left.get_xaxis_transform())
     left.set_xlabel("length L (m)")
     left.set_ylabel("departure $\\ln(a_i/a_i(0)) - \\ln(L/L_i)$")
     left.set_title(title, loc="left")
@@ -618,7 +622,7 @@ def validity_figure(broken, fits, single, title="(a) exponential deployment (Fig
     right.loglog(eps, eps / 8, color="0.2", linestyle=":", linewidth=1.2)
     right.set_xlabel("largest slowness of the run $\\max\\,\\varepsilon_i$")
     right.set_ylabel("max $|\\ln a_i - $ fitted line$|$")
-    right.set_title("(b) all runs: deviation about the fitted power law", loc="left")
+    right.set_title("(b) all runs: scatter about the fit", loc="left")
     extra = [_handle(linestyle="none", marker=marker, color=grey, markeredgecolor="black",
                      label=label) for marker, grey, label in
              (("o", "0.6", "beam runs"), ("s", "0.45", "tether runs"),
@@ -626,5 +630,5 @@ def validity_figure(broken, fits, single, title="(a) exponential deployment (Fig
     extra += [_handle(color="0.2", linestyle="--", label="ripple $\\varepsilon/2$ (beam)"),
               _handle(color="0.2", linestyle=":", label="ripple $\\varepsilon/8$ (tether)")]
     fig.legend(handles + extra, labels + [h.get_label() for h in extra],
-               loc="outside lower center", ncol=4, fontsize="small")
+               loc="outside lower center", ncol=3, fontsize=FONT)
     return fig

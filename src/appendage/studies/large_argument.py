@@ -89,7 +89,7 @@ def mark_time(ax, time, label, height=0.5, rotation=90):
     ax.axvline(time, color="0.5", linewidth=0.8, linestyle="--")
     ax.annotate(label, (time, height), xycoords=("data", "axes fraction"), xytext=(-4, 0),
                 textcoords="offset points", rotation=rotation, ha="right",
-                va="center" if rotation else "baseline", fontsize="small", color="0.3")
+                va="center" if rotation else "baseline", fontsize=9, color="0.3")
 
 
 def arguments_figure(case, levels=(10.0, 1.0), labels=None, ylim=None, length_ticks=None,
@@ -114,7 +114,7 @@ def arguments_figure(case, levels=(10.0, 1.0), labels=None, ylim=None, length_ti
                 if crossing is not None:
                     ax.plot(crossing, level, marker="o", color="black", markersize=4)
                     ax.annotate(f"{crossing:.0f} s", (crossing, level),
-                                textcoords="offset points", xytext=(-34, -12), fontsize="small")
+                                textcoords="offset points", xytext=(-34, -12), fontsize=9)
         ax.set_xlim(0, case.t_end)
         ax.set_ylim(*(ylim or (min(levels) / 2, 2.5 * z.max())))
         ax.set_xlabel("time t (s)")
@@ -125,5 +125,5 @@ def arguments_figure(case, levels=(10.0, 1.0), labels=None, ylim=None, length_ti
         top.set_xticks(_length_ticks(t, L) if length_ticks is None else length_ticks)
         top.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
         top.set_xlabel("length L (m)")
-        fig.legend(loc="outside lower center", ncol=3)
+        fig.legend(loc="outside lower center", ncol=3, fontsize=9)
     return fig

@@ -106,11 +106,12 @@ def loads(case, solution):
 
 def loads_table(runs):
     """The page's table of ``runs`` ({label: ``Loads``}): a row per run with its lengths, the tip
-    amplitude at the start and the end, and the growth and fitted power of L of the energy and
-    of the root moment. Returns the ``markdown_table``."""
+    amplitude at the start and the end, and the growth (end over start) and fitted power of L of
+    the energy and of the root moment. Returns the ``markdown_table``."""
     rows = [[label, f"{x.length[0]:.0f} → {x.length[1]:.1f}",
-             f"{x.tip[0]:.3f} → {x.tip[1]:.4f}", f"× {sci(x.growth('energy'), 1)}",
-             number(x.energy_fit.exponent, 2), f"× {x.growth('moment'):.3g}",
+             f"{x.tip[0]:.3f} → {x.tip[1]:.4f}", sci(x.growth('energy'), 1),
+             number(x.energy_fit.exponent, 2), f"{x.growth('moment'):.3g}",
              number(x.moment_fit.exponent, 2)] for label, x in runs.items()]
-    return markdown_table(["run", "L (m)", "tip amplitude (m)", "energy",
-                           "energy ∝ L^p, p", "root moment", "moment ∝ L^p, p"], rows)
+    return markdown_table(["run", "L (m)", "tip amplitude (m)", "energy, end / start",
+                           "energy ∝ Lᵖ: p", "root moment, end / start", "moment ∝ Lᵖ: p"],
+                          rows)

@@ -200,15 +200,17 @@ class DesignCheck:
         buckling limit. Returns a list of str."""
         tol, case = f"{100 * self.tolerance:g} %", self.case
         model = "the paper's model" if case.system.is_paper_model else "this model"
-        modes = ", ".join(f"{x:.3g}" for x in self.limits)
-        lines = [f"design rule: Π = {self.group:.3g}; the asymptotic form of modes "
-                 f"1-{len(self.limits)} stays within {tol} up to Π = {modes} in {model}"]
+        modes = ", ".join(f"{x:#.3g}" for x in self.limits)
+        n = len(self.limits)
+        which = "mode 1" if n == 1 else f"modes 1-{n}"
+        lines = [f"design rule: Π = {self.group:#.3g}; the asymptotic form of {which} stays "
+                 f"within {tol} up to Π = {modes} in {model}"]
         if self.changed:
             nu, _ = bessel_arguments(with_axial_inertia(case), [0.0])
             lines.append(
                 f"caution: with axial inertia (the switch axial_inertia) the orders are "
                 f"{', '.join(f'{v:.4g}' for v in nu)} and the {tol} limits "
-                f"{', '.join(f'{x:.3g}' for x in self.fuller_limits)}: the asymptotic form "
+                f"{', '.join(f'{x:#.3g}' for x in self.fuller_limits)}: the asymptotic form "
                 f"exceeds {tol} for {_modes(self.fuller_failing)}, against "
                 f"{_modes(self.failing)} in {model}")
         if self.buckling is not None:
@@ -216,10 +218,10 @@ class DesignCheck:
             past = self.group > self.buckling
             lines.append(
                 f"{'caution: ' if past else ''}the beam buckles under its own axial inertia at "
-                f"Π = {self.buckling:.3g} (L = {L_cr:.4g} m, Greenhill: m b² L⁴ / EI = "
+                f"Π = {self.buckling:#.3g} (L = {L_cr:.4g} m, Greenhill: m b² L⁴ / EI = "
                 f"{greenhill_load():.4g}); this run "
                 + ("passes it: neither closed form nor linear model holds beyond"
-                   if past else f"stays below it (Π = {self.group:.3g})"))
+                   if past else f"stays below it (Π = {self.group:#.3g})"))
         return lines
 
 
@@ -265,9 +267,9 @@ def design_table(cases, tolerances=(0.01, 0.05, 0.10)):
             first = i == 0
             rows.append([f"{case.schedule.law} {case.system.kind}" if first else "",
                          model if first else "", i + 1,
-                         *(f"{x:.3g}" + (" †" if buckling and x > buckling else "")
+                         *(f"{x:#.3g}" + (" †" if buckling and x > buckling else "")
                            for x in limits),
-                         f"{design_group(case):.3g}" if first else "",
-                         f"{buckling:.3g}" if first and buckling else ""])
+                         f"{design_group(case):#.3g}" if first else "",
+                         f"{buckling:#.3g}" if first and buckling else ""])
     return markdown_table(["law", "model", "mode", *(f"Π ≤ ({100 * e:g} %)" for e in tolerances),
                            "Π of the paper's case", "Π at buckling"], rows)
