@@ -163,7 +163,7 @@ def buckling_group(case):
     return None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class DesignCheck:
     """The design rule applied to ``case`` at ``tolerance``: its ``group`` Π and ``limits`` (n,)
     in the case's own model; ``fuller_limits`` (n,) and ``fuller_group`` with axial inertia on
@@ -181,10 +181,12 @@ class DesignCheck:
 
     @property
     def failing(self):
+        """The started modes (1-based, a tuple) beyond their limit in the case's model."""
         return _failing(self.case, self.group, self.limits)
 
     @property
     def fuller_failing(self):
+        """The same with axial inertia (None without a fuller model)."""
         if self.fuller_limits is None:
             return None
         return _failing(self.case, self.fuller_group, self.fuller_limits)
