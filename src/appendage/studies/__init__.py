@@ -11,9 +11,11 @@ it. Each module is one study, named for what it measures; the pages call them in
         phase_drift       does the neglected coupling accumulate: mode 1's drift (Eqs. 15, 21, 41)
         square_linear     Eqs. 23-32: the constant-coefficient system of Eq. 24, Eq. 29 and Eq. 31
         tether_retrieval  Eqs. 37-43: the tether's Bessel solution and the text's choices
+        tether_scope      Eqs. 33-36 describe motion out of the orbit plane; what the plane adds
 
     The amplitude laws and the model
         amplitude_laws    the L^(1/2) and L^(-1/4) laws fitted to deployments and retractions
+        retraction_loads  the vibration energy and root moment that grow as a beam retracts
         galerkin          the matrices of Eqs. 8 and 36 re-derived by an independent quadrature
 
     What the model leaves out
