@@ -20,10 +20,12 @@ import numpy as np
 
 from ..cases import Case
 from ..display import markdown_table
+from ..envelopes import modal_frequency
 from ..figures import CYCLE, DPI, percent, sci
 from ..numerical import integrate
 from ..schedules import Exponential, SquareLinear, Uniform
 from ..systems import Beam
+from .buckling import buckling_length
 from .switches import RTOL
 
 DATA_FILE = Path(__file__).resolve().parents[3] / "validation" / "exudyn_deployment.json"
@@ -151,6 +153,16 @@ def moving(checks):
     return {key: c for key, c in checks.items() if not isinstance(c.schedule, Uniform)}
 
 
+def cycles(data, key):
+    """The cycles of mode 1 at its bare frequency ω_1 = (EI λ_1⁴ / m L⁴)^(1/2) (Eq. 8c) in run
+    ``key``: ∫ω_1 dt / 2π over [0, t_end] (trapezoid rule on 20001 times). The axial force
+    lowers ω_1 below this, and past the buckling length of the fastest run it has none."""
+    case = data.case(key)
+    t = np.linspace(0.0, case.t_end, 20001)
+    omega = modal_frequency(case, t, 1)[0]
+    return float(np.sum((omega[1:] + omega[:-1]) / 2 * np.diff(t)) / (2 * np.pi))
+
+
 def _share(x):
     return percent(x, 2 if x < 0.01 else 1)
 
@@ -180,7 +192,14 @@ def quoted(data, checks):
             "meshes": ", ".join(f"1/{round(1 / h)}" for h in p["meshes_h_m"]),
             "step": f"{p['time_step_s']:g}", "wall": f"{data.wall_time / 60:.0f}",
             "rates": ", ".join(f"{run.schedule.rate_constant:g}" for run in data.runs.values()
-                               if isinstance(run.schedule, Exponential))}
+                               if isinstance(run.schedule, Exponential)),
+            "uncertainty_max": _share(max(c.uncertainty for c in checks.values()))}
+    turns = [cycles(data, key) for key in data.runs]
+    fastest = max(run.schedule.rate_constant for run in data.runs.values()
+                   if isinstance(run.schedule, Exponential))
+    text.update({"cycles_min": f"{min(turns):.1f}", "cycles_max": f"{max(turns):.1f}",
+                 "fastest_rate": f"{fastest:g}",
+                 "greenhill_length": f"{buckling_length(data.beam(), fastest):.2f}"})
     return {f"exudyn_{key}": value for key, value in text.items()}
 
 
@@ -197,14 +216,14 @@ def figure(checks):
     left.plot(worst.t[::5], 1e3 * worst.extrapolated[::5], linestyle="none", marker="o",
               markersize=3.5, markerfacecolor="none", color="black", label="EXUDYN, h → 0")
     left.set_title(f"(a) exponential, b = {key.split('_')[1]} s⁻¹")
-    left.legend(loc="upper right")
+    left.legend(loc="upper right", fontsize=9)
     for (name, c), (color, style) in zip(checks.items(), CYCLE, strict=False):
         h = np.array(sorted(c.mesh_error))
         right.loglog(h, [c.mesh_error[x] for x in h], color=color, linestyle=style, marker="o",
                      label=label(name))
         right.loglog(h[0] / 2, c.error["axial inertia"], marker="*", color=color, markersize=9,
                      linestyle="none")
-    right.legend(loc="lower right", fontsize="x-small")
+    right.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=9, borderaxespad=0)
     right.set_xticks([h[0] / 2, *h], ["h → 0", *[f"1/{round(1 / x)}" for x in h]])
     right.minorticks_off()
     left.set_xlabel("time t (s)")

@@ -13,8 +13,9 @@ T = 3 m_s Ω² L, before Eq. 40a): its own weight in the gravity gradient
 tether, with all of them (``FULLEST``: every switch of the system on). ``frequency_changes``
 gives the change of mode 1's frozen stiffness each term makes; ``solve`` integrates every variant
 on one grid per case (``Runs``); ``effects`` measures each effect on the deflection
-(``largest_difference``, the measure of the case pages) and splits it into the drift of mode 1's
-amplitude and phase (``split``), averaged over a period of mode 1.
+(``largest_difference``, the measure of the case pages) and splits it into the change of mode 1's
+envelope and the drift of its phase (``split``, from the extrema and zeros of f_1, valid at any
+slowness).
 """
 
 import dataclasses
@@ -24,14 +25,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.lines import Line2D
 
-from .. import validation
 from ..cases import Case, Solution
 from ..display import markdown_table
 from ..envelopes import (
     log_length_times,
     modal_frequency,
     modal_oscillation,
-    phase_average,
     phase_times,
 )
 from ..figures import CYCLE, DPI, number, percent, sci
@@ -65,7 +64,8 @@ RTOL = 1e-7
 peak, far under every difference the study reports)."""
 
 ADIABATIC = 0.1
-"""Slowness abs(L̇/L)/ω_1 below which mode 1's amplitude and phase are measured."""
+"""Slowness abs(L̇/L)/ω_1 below which mode 1 counts as adiabatic (``switched_laws`` fits its
+amplitude law there; ``split`` needs no such bound)."""
 
 
 def signed(x, digits=2, unit=""):
@@ -182,30 +182,58 @@ def largest_difference(solution, reference):
     return float(np.abs(u - u_ref).max()) / float(np.abs(u_ref).max())
 
 
+def zero_crossings(t, y):
+    """The times (s) at which ``y`` changes sign between two samples, by linear interpolation
+    (a sample exactly at zero counts once, at its own time): 1-D array, increasing."""
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    k = np.nonzero(np.signbit(y[1:]) != np.signbit(y[:-1]))[0]
+    k = k[y[k + 1] != 0]
+    return t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+
+
+def extrema(t, f, fdot):
+    """(times (s), abs f there) at the zeros of ``fdot`` (the extrema of f), each located by
+    linear interpolation of ḟ and valued by the cubic Hermite interpolant of (f, ḟ) there."""
+    t, f, fdot = (np.asarray(x, dtype=float) for x in (t, f, fdot))
+    k = np.nonzero(np.signbit(fdot[1:]) != np.signbit(fdot[:-1]))[0]
+    k = k[fdot[k + 1] != fdot[k]]
+    s, h = -fdot[k] / (fdot[k + 1] - fdot[k]), t[k + 1] - t[k]
+    value = ((2 * s**3 - 3 * s**2 + 1) * f[k] + (s**3 - 2 * s**2 + s) * h * fdot[k]
+             + (3 * s**2 - 2 * s**3) * f[k + 1] + (s**3 - s**2) * h * fdot[k + 1])
+    return t[k] + s * h, np.abs(value)
+
+
 @dataclass(frozen=True, eq=False)
 class Split:
-    """A fuller model against the paper's, mode 1 only, averaged over a period of mode 1 where the
-    whole window fits: ``amplitude``, ln(a_1 / a_1 of the paper's model), and ``phase``,
-    θ_1 - θ_1 of the paper's model (rad), at times ``t`` (s); ``whole``: whether mode 1 stays
-    adiabatic to t_end, else ``stop_length`` (m) is L at the last adiabatic sample."""
+    """A fuller model against the paper's, mode 1 only, read off the oscillation itself.
 
-    t: np.ndarray
-    amplitude: np.ndarray
+    ``phase`` (rad): the drift at each zero of f_1, Θ(t_k) - Θ(t'_k) for the k-th zero t_k of
+    the paper's model and t'_k of the fuller one, Θ = ∫ω_1 dt the paper's bare phase of mode 1
+    (positive: the fuller model runs ahead), at the paper's zeros ``t_phase`` (s).
+    ``amplitude``: ln(e'/e) of the envelopes of abs f_1 (each model's extrema, interpolated
+    linearly in ln between them) at the paper's extrema ``t_amplitude`` (s), up to the last
+    extremum both models reach. ``zero_length``, ``peak_length``: L (m) at the last zero and
+    the last extremum compared."""
+
+    t_phase: np.ndarray
     phase: np.ndarray
-    whole: bool
-    stop_length: float
+    t_amplitude: np.ndarray
+    amplitude: np.ndarray
+    zero_length: float
+    peak_length: float
 
 
-def split(case, solution, paper, paper_solution, adiabatic=ADIABATIC):
+def split(case, solution, paper, paper_solution):
     """The difference of ``solution`` (of ``case``) from ``paper_solution`` (of ``paper``, the same
     length law on the same times) split into mode 1's amplitude and phase (``Split``).
 
-    a_1 and θ_1 are those of ``envelopes.modal_oscillation``, each with the frequency ω_1 of its
-    own model. Both are measured while mode 1 is adiabatic in both models, abs(L̇/L)/ω_1 <
-    ``adiabatic``, up to the first sample where it is not; their ratio and difference are then
-    averaged over 2π of mode 1's bare phase ∫ω_1 dt (``envelopes.phase_average``), which removes
-    the ripple at θ_1, 2θ_1 and the beating of the weaker modes, and kept where the whole window
-    fits (half a period from each end)."""
+    Both are taken from the zeros and the extrema of f_1 (``zero_crossings``, ``extrema``), not
+    from an adiabatic (WKB) amplitude: they need no frequency and hold at any slowness
+    abs(L̇/L)/ω_1, as long as mode 1 oscillates (the k-th zero of one model is matched with the
+    k-th of the other, which needs a drift under π). The phase is counted in radians of the
+    paper's mode 1, Θ = ∫ω_1 dt. The envelopes of the two models are compared at the same times,
+    so that a drift of phase on a growing or shrinking envelope does not read as a change of
+    amplitude."""
     for label, s in (("solution", solution), ("paper_solution", paper_solution)):
         if not isinstance(s, Solution):
             raise ValueError(f"{label} must be an appendage Solution, got {s!r}")
@@ -214,32 +242,36 @@ def split(case, solution, paper, paper_solution, adiabatic=ADIABATIC):
         raise ValueError("solution and paper_solution must be on the same times")
     if case.schedule != paper.schedule:
         raise ValueError("case and paper must share their length law")
-    adiabatic = validation.positive("adiabatic", adiabatic)
-    ours, theirs = modal_oscillation(case, solution), modal_oscillation(paper, paper_solution)
-    rate = np.abs(paper.schedule.rate(t)) / ours.length
-    calm = (rate / ours.omega[0] < adiabatic) & (rate / theirs.omega[0] < adiabatic)
-    stop = len(t) if calm.all() else int(np.argmin(calm))
-    if stop < 2:
-        raise ValueError(f"mode 1 is not adiabatic (slowness < {adiabatic:g}) at the start")
+    zeros = [zero_crossings(t, s.f[0]) for s in (paper_solution, solution)]
+    peaks = [extrema(t, s.f[0], s.fdot[0]) for s in (paper_solution, solution)]
+    count = min(len(z) for z in zeros)
+    if count < 1 or min(len(p[0]) for p in peaks) < 2:
+        raise ValueError("mode 1 must pass zero and reach two extrema in both solutions")
     omega = modal_frequency(paper, t, 1)[0]
-    bare = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])[:stop]
-    amplitude = phase_average(bare, np.log(ours.amplitude[0] / theirs.amplitude[0])[:stop])
-    phase = phase_average(bare, (ours.phase[0] - theirs.phase[0])[:stop])
-    full = (bare >= bare[0] + np.pi) & (bare <= bare[-1] - np.pi)
-    return Split(t=t[:stop][full], amplitude=amplitude[full], phase=phase[full],
-                 whole=stop == len(t), stop_length=float(ours.length[stop - 1]))
+    bare = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])
+    theirs, ours = (np.interp(z[:count], t, bare) for z in zeros)
+    last = min(p[0][-1] for p in peaks)
+    times = peaks[0][0][peaks[0][0] <= last]
+    if times[-1] < last:
+        times = np.append(times, last)
+    envelope = [np.interp(times, p[0], np.log(p[1])) for p in peaks]
+    length = paper.schedule.length
+    return Split(t_phase=zeros[0][:count], phase=theirs - ours, t_amplitude=times,
+                 amplitude=envelope[1] - envelope[0],
+                 zero_length=float(length(zeros[0][count - 1])),
+                 peak_length=float(length(last)))
 
 
 @dataclass(frozen=True, eq=False)
 class Effect(Split):
     """A ``Split`` with the effect on the deflection, relative to the peak of the paper's model:
-    ``largest`` over the run and ``end``, at t_end."""
+    ``largest`` over the run and ``end``, at t_end (signed: u'(t_end) - u(t_end))."""
 
     largest: float = 0.0
     end: float = 0.0
 
 
-def effects(runs, adiabatic=ADIABATIC):
+def effects(runs):
     """{(name, label): Effect} for every variant of ``runs`` against the paper's model, n = 3."""
     result = {}
     for name, family in runs.cases.items():
@@ -248,29 +280,40 @@ def effects(runs, adiabatic=ADIABATIC):
             if label == "paper":
                 continue
             ours = runs.solutions[name, label, 3]
-            s = split(case, ours, family["paper"], paper, adiabatic)
-            end = abs(ours.deflection[-1] - paper.deflection[-1]) / runs.peak(name)
+            s = split(case, ours, family["paper"], paper)
+            end = (ours.deflection[-1] - paper.deflection[-1]) / runs.peak(name)
             result[name, label] = Effect(**vars(s), largest=largest_difference(ours, paper),
-                                         end=end)
+                                         end=float(end))
     return result
 
 
+def envelope_change(e):
+    """The change of mode 1's envelope at the last extremum compared, as a fraction."""
+    return float(np.expm1(e.amplitude[-1]))
+
+
+def saturation(phase):
+    """2 abs(sin(phase / 2)): the largest difference, relative to the peak, of two equal
+    oscillations ``phase`` radians apart (the largest Δu of a pure phase drift)."""
+    return float(2 * abs(np.sin(phase / 2)))
+
+
 def effects_table(measured):
-    """The page's table of ``effects``: the largest Δu and Δu at t_end (relative to the peak), Δa_1
-    and Δθ_1 at the end of the measured stretch (the largest value on the way in brackets), and
-    where that stretch ends."""
+    """The page's table of ``effects``: the largest Δu and Δu at t_end (relative to the peak), the
+    change of mode 1's envelope Δa_1 at the last extremum and its phase drift Δθ_1 at the last zero
+    (the largest value on the way in brackets), and the lengths of that extremum and zero."""
     rows = []
     for (name, label), e in measured.items():
         exact = e.largest == 0.0
         rows.append([
             LABELS[name], label, "0 (exact)" if exact else percent(e.largest, 1),
-            "0 (exact)" if exact else percent(e.end, 1),
-            signed(100 * np.expm1(e.amplitude[-1]), 2, " %")
+            "0 (exact)" if exact else signed(100 * e.end, 1, " %"),
+            signed(100 * envelope_change(e), 2, " %")
             + f" ({percent(np.expm1(np.abs(e.amplitude).max()), 2)})",
             signed(e.phase[-1], 3) + f" ({np.abs(e.phase).max():.3f})",
-            "t_end" if e.whole else f"{e.stop_length:.0f} m"])
-    return markdown_table(["case", "effect", "largest Δu", "Δu at t_end", "Δa₁", "Δθ₁ (rad)",
-                           "up to"], rows)
+            f"{e.peak_length:.0f}, {e.zero_length:.0f}"])
+    return markdown_table(["case", "effect", "largest Δu", "Δu at t_end", "envelope Δa₁",
+                           "phase Δθ₁ (rad)", "L at the last peak, zero (m)"], rows)
 
 
 def turned(runs, name):
@@ -286,9 +329,10 @@ def quoted(runs, changes, measured):
     weight, inertia, both = (measured["tether", k] for k in ("tether weight", "axial inertia",
                                                              "all"))
     tether = runs.cases["tether"]["paper"]
+    exp_paper, exp_axial = (runs.solutions["exponential", label, 3] for label in
+                            ("paper", "axial inertia"))
     text = {
-        "rtol": sci(runs.rtol, 0), "adiabatic": f"{ADIABATIC:g}",
-        "samples": f"{len(runs.grids['uniform'])}",
+        "rtol": sci(runs.rtol, 0), "samples": f"{len(runs.grids['uniform'])}",
         "size_exp_end": percent(-changes["exponential", "axial inertia"][1], 0),
         "size_square": percent(changes["square", "axial inertia"][0], 2),
         "size_weight_start": percent(changes["tether", "tether weight"][0], 1),
@@ -299,17 +343,24 @@ def quoted(runs, changes, measured):
         "size_subsatellite": percent(tether.schedule.rate_constant**2
                                      / (3 * tether.system.Omega**2), 1),
         "exp_largest": percent(exp_.largest, 1),
-        "exp_amplitude": signed(100 * np.expm1(exp_.amplitude[-1]), 2, " %"),
-        "exp_phase": number(exp_.phase[-1], 2), "exp_stop": f"{exp_.stop_length:.0f}",
-        "exp_end": percent(exp_.end, 1), "square_largest": percent(sq.largest, 0),
-        "square_phase": signed(sq.phase[-1]),
+        "exp_envelope": signed(100 * envelope_change(exp_), 1, " %"),
+        "exp_phase": number(exp_.phase[-1], 2),
+        "exp_peak_length": f"{exp_.peak_length:.0f}", "exp_zero_length": f"{exp_.zero_length:.0f}",
+        "exp_end": signed(100 * exp_.end, 1, " %"),
+        "exp_u_end_paper": f"{exp_paper.deflection[-1]:.3f}",
+        "exp_u_end_axial": f"{exp_axial.deflection[-1]:.3f}",
+        "exp_f1_end": signed(100 * (exp_axial.f[0, -1] / exp_paper.f[0, -1] - 1), 1, " %"),
+        "square_largest": percent(sq.largest, 1), "square_phase": signed(sq.phase[-1]),
+        "square_saturation": percent(saturation(sq.phase[-1]), 1),
+        "square_envelope": signed(100 * envelope_change(sq), 2, " %"),
         "square_amplitude": percent(np.expm1(np.abs(sq.amplitude).max()), 2),
         "weight_phase": signed(weight.phase[-1]), "inertia_phase": signed(inertia.phase[-1]),
         "all_phase": signed(both.phase[-1]), "all_phase_max": f"{np.abs(both.phase).max():.2f}",
         "weight_largest": percent(weight.largest, 0),
         "inertia_largest": percent(inertia.largest, 0),
-        "inertia_amplitude": percent(np.expm1(np.abs(inertia.amplitude).max()), 2),
-        "weight_amplitude": signed(100 * np.expm1(weight.amplitude[-1]), 1, " %"),
+        "inertia_envelope": signed(100 * envelope_change(inertia), 1, " %"),
+        "weight_envelope": signed(100 * envelope_change(weight), 1, " %"),
+        "all_envelope": signed(100 * envelope_change(both), 1, " %"),
         "tether_total_phase": f"{turned(runs, 'tether'):.0f}",
         "square_total_phase": f"{turned(runs, 'square'):.0f}",
     }
@@ -339,15 +390,17 @@ def drift_figure(measured, cases=None, curves=DRIFT_CURVES):
     handles = []
     for (name, label), (color, style) in zip(curves, CYCLE, strict=False):
         e = measured[name, label]
-        s = e.t / cases[name]["paper"].t_end
-        left.plot(s, e.phase, color=color, linestyle=style, linewidth=1.4)
-        right.plot(s, 100 * np.expm1(e.amplitude), color=color, linestyle=style, linewidth=1.4)
+        t_end = cases[name]["paper"].t_end
+        left.plot(e.t_phase / t_end, e.phase, color=color, linestyle=style, linewidth=1.4)
+        right.plot(e.t_amplitude / t_end, 100 * np.expm1(e.amplitude), color=color,
+                   linestyle=style, linewidth=1.4)
         handles.append(Line2D([], [], color=color, linestyle=style, linewidth=1.4,
                               label=f"{LABELS[name]}: {label}"))
-    for ax, panel, what in ((left, "(a) phase", "phase drift of mode 1, Δθ₁ (rad)"),
-                            (right, "(b) amplitude", "amplitude change of mode 1, Δa₁ (%)")):
-        ax.set_xlabel("t / t_end (dimensionless)")
+    for ax, panel, what in (
+            (left, "(a) phase", r"phase drift of mode 1, $\Delta\theta_1$ (rad)"),
+            (right, "(b) envelope", r"envelope change of mode 1, $\Delta a_1$ (%)")):
+        ax.set_xlabel("$t / t_{end}$ (dimensionless)")
         ax.set_ylabel(what)
         ax.set_title(panel)
-    fig.legend(handles=handles, loc="outside lower center", ncol=3)
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=10)
     return fig

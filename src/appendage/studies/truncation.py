@@ -18,6 +18,7 @@ from matplotlib.lines import Line2D
 from ..cases import MAX_INTEGRATED_MODES
 from ..display import markdown_table
 from ..figures import CYCLE, DPI, percent, sci
+from ..shapes import cantilever_shape
 from ..systems import Tether
 from . import switches
 from .switches import FULLEST, LABELS, signed
@@ -53,22 +54,36 @@ def entry(x, floor=FLOOR):
     return f"< {floor:.0e}" if x < floor else f"{x:.0e}"
 
 
+def root_moment(system, solution):
+    """The root bending moment of a beam's Galerkin series, M(0, t) = EI ∂²u/∂y² at y = 0: with
+    u = L^(-1/2) Σ f_i φ̂_i(y/L) (Eqs. 5a, 6a), M = EI L^(-5/2) Σ f_i φ̂_i''(0), in N m, at the
+    solution's times (``shapes.cantilever_shape`` with derivative=2)."""
+    if not hasattr(system, "EI"):
+        raise ValueError(f"system must be a Beam (a root bending moment needs EI), got "
+                         f"{system!r}")
+    f = np.asarray(solution.f, dtype=float)
+    curvature = np.array([cantilever_shape(i, 0.0, 2) for i in range(1, len(f) + 1)])
+    return system.EI * (curvature @ f) / np.asarray(solution.length, dtype=float) ** 2.5
+
+
 @dataclass(frozen=True)
 class Truncation:
     """Each n of ``modes`` against the reference solution: ``largest`` max_t |u_n - u_ref| and
     ``end`` |u_n(t_end) - u_ref(t_end)|, both over max_t |u_ref|; ``u_end``, u_ref(t_end) (m);
-    ``need``, ``needed`` for each of ``LEVELS``."""
+    ``need``, ``needed`` for each of ``LEVELS``; for a beam, ``moment`` max_t |M_n - M_ref|
+    over max_t |M_ref| of the root bending moment (``root_moment``; None for a tether)."""
 
     modes: tuple
     largest: list
     end: list
     u_end: float
     need: list
+    moment: list | None = None
 
 
-def errors(solutions, reference, levels=LEVELS):
+def errors(solutions, reference, levels=LEVELS, beam=None):
     """``Truncation`` of ``solutions`` {n: Solution} against ``reference`` (a Solution with more
-    modes, on the same times)."""
+    modes, on the same times); with ``beam`` (its ``Beam``), the root bending moment's too."""
     u_ref = np.asarray(reference.deflection, dtype=float)
     scale = np.abs(u_ref).max()
     modes = tuple(sorted(solutions))
@@ -77,8 +92,13 @@ def errors(solutions, reference, levels=LEVELS):
         raise ValueError("every solution must be on the times of the reference")
     largest = [float(np.abs(u[n] - u_ref).max() / scale) for n in modes]
     end = [float(abs(u[n][-1] - u_ref[-1]) / scale) for n in modes]
+    moment = None
+    if beam is not None:
+        M_ref = root_moment(beam, reference)
+        moment = [float(np.abs(root_moment(beam, solutions[n]) - M_ref).max()
+                        / np.abs(M_ref).max()) for n in modes]
     return Truncation(modes, largest, end, float(u_ref[-1]),
-                      [needed(largest, level, modes) for level in levels])
+                      [needed(largest, level, modes) for level in levels], moment)
 
 
 def study(runs, modes=MODES, reference=REFERENCE):
@@ -88,9 +108,11 @@ def study(runs, modes=MODES, reference=REFERENCE):
     for name in runs.cases:
         for label in ("paper", FULLEST[name]):
             if (name, label, reference) in runs.solutions:
+                system = runs.cases[name][label].system
                 result[name, label] = errors(
                     {n: runs.solutions[name, label, n] for n in modes},
-                    runs.solutions[name, label, reference])
+                    runs.solutions[name, label, reference],
+                    beam=None if isinstance(system, Tether) else system)
     return result
 
 
@@ -101,17 +123,22 @@ def _model(name, label):
 
 
 def tables(result, reference=REFERENCE):
-    """The page's two tables of ``study``: the largest difference per n with the n each level
-    needs, and the difference at t_end with u_ref(t_end)."""
+    """The page's three tables of ``study``: the largest difference of the deflection per n with
+    the n each level needs, the same for the beams' root bending moment, and the difference at
+    t_end with u_ref(t_end)."""
     modes = next(iter(result.values())).modes
-    largest, end = [], []
+    largest, moment, end = [], [], []
     for (name, label), s in result.items():
         largest.append([LABELS[name], _model(name, label), *(entry(x) for x in s.largest),
                         *(str(k) for k in s.need)])
+        if s.moment is not None:
+            moment.append([LABELS[name], _model(name, label), *(entry(x) for x in s.moment),
+                           *(str(needed(s.moment, level, s.modes)) for level in LEVELS)])
         end.append([LABELS[name], _model(name, label), signed(s.u_end, 4),
                     *(entry(x) for x in s.end)])
     columns = [f"n = {n}" for n in modes]
-    return (markdown_table(["case", "model", *columns, "n for 1 %", "n for 0.1 %"], largest),
+    head = ["case", "model", *columns, "n for 1 %", "n for 0.1 %"]
+    return (markdown_table(head, largest), markdown_table(head, moment),
             markdown_table(["case", "model", f"u(t_end), n = {reference} (m)", *columns], end))
 
 
@@ -131,7 +158,12 @@ def quoted(result, cases=None, reference=REFERENCE):
             "tether_n10_largest": percent(max(over(True, lambda s: s.largest[-1])), 2),
             "beam_need_01": ", ".join(sorted({str(k) for k in over(False, lambda s: s.need[1])})),
             "tether_need_1": ", ".join(sorted({str(k) for k in over(True, lambda s: s.need[0])})),
-            "tether_need_01": ", ".join(sorted({str(k) for k in over(True, lambda s: s.need[1])}))}
+            "tether_need_01": ", ".join(sorted({str(k) for k in over(True, lambda s: s.need[1])})),
+            "moment_n3": sci(max(over(False, lambda s: s.moment[0])), 1),
+            "moment_n6": sci(max(over(False, lambda s: s.moment[2])), 1),
+            "tip_n6": sci(max(over(False, lambda s: s.largest[2])), 1),
+            "moment_need_01": ", ".join(sorted({str(needed(s.moment, LEVELS[1], s.modes))
+                                                for s in over(False, lambda s: s)}))}
     for kind, name in (("beam", "uniform"), ("tether", "tether")):
         system = cases[name]["paper"].system
         A, _ = system.matrices(reference)
@@ -158,14 +190,14 @@ def figure(result, levels=LEVELS, floor=FLOOR):
         handles.append(Line2D([], [], color=color, label=LABELS[name]))
     for level, style in zip(levels, (":", "-."), strict=True):
         ax.axhline(level, color="0.3", linestyle=style, linewidth=1.0)
-        ax.text(7.0, level * 1.15, percent(level, 1), va="bottom", ha="center", fontsize="small")
+        ax.text(7.0, level * 1.15, percent(level, 1), va="bottom", ha="center", fontsize=10)
     ax.axhspan(1e-8, floor, color="0.92", zorder=0)
     ax.set_ylim(1e-7, 0.1)
     ax.set_xticks(next(iter(result.values())).modes)
     ax.set_xlabel("number of modes n")
-    ax.set_ylabel("largest |u_n − u_20| / peak (dimensionless)")
+    ax.set_ylabel(r"largest $|u_n - u_{20}|$ / peak (dimensionless)")
     handles += [Line2D([], [], color="0.3", marker="o", linestyle="-", label="paper's model"),
                 Line2D([], [], color="0.3", marker="s", markerfacecolor="none", linestyle="--",
                        label="fullest model")]
-    fig.legend(handles=handles, loc="outside right center")
+    fig.legend(handles=handles, loc="outside right center", fontsize=10)
     return fig
