@@ -48,14 +48,17 @@ LAWS["tether"] = {"paper": fits(-0.25, -0.24, -0.23), "fullest": fits(-0.26, -0.
                   "variants": {"tether weight": fits(-0.262, -0.25, -0.24)}}
 
 
-def make(largest, need):
-    return truncation.Truncation(truncation.MODES, largest, [0.0] * 5, 1.0, need)
+def make(largest, need, moment=None):
+    return truncation.Truncation(truncation.MODES, largest, [0.0] * 5, 1.0, need, moment)
 
 
 def truncation_study():
-    """Hand-made truncations: the beams 3.1e-3 at n = 3, the tether 2.6e-2 (3.2e-4 at n = 10)."""
-    return {("uniform", "paper"): make([1.4e-3, 2e-4, 1e-5, 1e-6, 1e-7], [3, 4]),
-            ("square", "paper"): make([3.1e-3, 3e-4, 1e-5, 1e-6, 1e-7], [3, 4]),
+    """Hand-made truncations: the beams 3.1e-3 at n = 3, the tether 2.6e-2 (3.2e-4 at n = 10);
+    the beams' root moments 2e-4 and 8e-3 at n = 3 (the square-linear one 0.1 % from n = 6)."""
+    return {("uniform", "paper"): make([1.4e-3, 2e-4, 1e-5, 1e-6, 1e-7], [3, 4],
+                                       [2e-4, 7e-5, 2e-5, 7e-6, 3e-6]),
+            ("square", "paper"): make([3.1e-3, 3e-4, 1.7e-5, 1e-6, 1e-7], [3, 4],
+                                      [8e-3, 2.4e-3, 6.1e-4, 2.4e-4, 1.2e-4]),
             ("tether", "paper"): make([2.2e-2, 6e-3, 1.5e-3, 5e-4, 3e-4], [4, 8]),
             ("tether", "all"): make([2.6e-2, 6e-3, 1.7e-3, 6e-4, 3.2e-4], [4, "> 10"])}
 
@@ -103,6 +106,12 @@ def test_switches_quoted_values_read_back(short):
                                                          abs=5e-4)
     assert q["size_subsatellite"] == "3.0 %" and q["rtol"] == "1 × 10⁻⁷"
     assert q["samples"] == str(len(runs.grids["uniform"])) and q["adiabatic"] == "0.1"
+    square = effects["square", "axial inertia"]
+    assert value(q["square_saturation"]) == pytest.approx(
+        2 * abs(np.sin(square.phase[-1] / 2)), abs=5e-4)
+    assert value(q["all_envelope"]) == pytest.approx(np.expm1(both.amplitude[-1]), abs=5e-4)
+    assert value(q["exp_end"]) == pytest.approx(effects["exponential", "axial inertia"].end,
+                                                abs=5e-4)
 
 
 def test_truncation_quoted_hand_example():
@@ -116,6 +125,8 @@ def test_truncation_quoted_hand_example():
     assert (q["beam_need_01"], q["tether_need_1"], q["tether_need_01"]) == ("4", "4", "8, > 10")
     assert q["omega_tether"] == "10" and q["omega_beam"] == f"{(9.5 * np.pi / 1.8751) ** 2:.0f}"
     assert q["n_reference"] == "20" and q["floor"] == "1 × 10⁻⁴"
+    assert (q["moment_n3"], q["moment_n6"], q["tip_n6"], q["moment_need_01"]) == (
+        "8.0 × 10⁻³", "6.1 × 10⁻⁴", "1.7 × 10⁻⁵", "6")
     assert re.fullmatch(r"\d\.\d\d at j = 2 to \d\.\d\d\d at j = 10", q["A_tether"])
 
 
@@ -147,3 +158,10 @@ def test_exudyn_quoted_against_the_file():
     moving = [c.error["paper"] for key, c in checks.items() if key != "uniform"]
     assert value(q["exudyn_paper_max"]) == pytest.approx(max(moving), abs=5e-4)
     assert value(q["exudyn_uniform"]) == pytest.approx(checks["uniform"].error["paper"], abs=5e-5)
+    # the largest mesh uncertainty, relative to each run's peak with axial inertia
+    assert value(q["exudyn_uncertainty_max"]) == pytest.approx(
+        max(c.uncertainty for c in checks.values()), abs=5e-5)
+    # Greenhill's length of the fastest run by hand: ((9/4) j² EI / (m b²))^(1/4), j = 1.8664
+    # (the first zero of J_(-1/3)), EI = m = 1, b = 0.1: (7.8373 / 0.01)^(1/4) = 5.29 m
+    assert q["exudyn_fastest_rate"] == "0.1" and q["exudyn_greenhill_length"] == "5.29"
+    assert q["exudyn_cycles_min"] == f"{min(exudyn.cycles(data, k) for k in data.runs):.1f}"

@@ -10,6 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from appendage.shapes import cantilever_roots
+from appendage.studies import exudyn
+
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "validation" / "exudyn_deployment.py"
 DATA = ROOT / "validation" / "exudyn_deployment.json"
@@ -65,3 +68,21 @@ def test_the_data_file_is_complete_and_its_extrapolation_is_the_richardson_one()
         assert 0.7 < case["observed_order"] < 1.3, name
         # The extrapolations agree to a few tenths of a per cent of the peak.
         assert case["mesh_uncertainty_m"] < 0.01 * np.abs(second).max(), name
+
+
+def test_cycles_of_mode_1_against_closed_forms():
+    """Reference: with ω_1 = √k_1 / L² (k_1 = EI λ_1⁴ / m, Eq. 8c), ∫ω_1 dt is
+    √k_1 (1/L_0 - 1/L_end) / V under L = L_0 + V t and √k_1 (1/L_0² - 1/L_end²) / (2b) under
+    L = L_0 e^(bt); the trapezoid rule on 20001 times is within 1e-6 of them."""
+    data = exudyn.load()
+    p = data.parameters
+    root_k = np.sqrt(p["EI_N_m2"] / p["m_kg_per_m"]) * cantilever_roots(1)[0] ** 2
+    for key, run in data.runs.items():
+        L0, L1 = run.schedule.length([0.0, run.t_end])
+        if key == "uniform":
+            expected = root_k * (1 / L0 - 1 / L1) / run.schedule.V
+        elif key.startswith("exponential"):
+            expected = root_k * (1 / L0**2 - 1 / L1**2) / (2 * run.schedule.rate_constant)
+        else:
+            continue
+        assert exudyn.cycles(data, key) == pytest.approx(expected / (2 * np.pi), rel=1e-6), key

@@ -1,8 +1,8 @@
 """The study of the model's switches (``appendage.studies.switches``): the variants of the paper's
 cases, the change of mode 1's frozen stiffness each term makes (against closed forms), the
 largest difference of two deflections (a hand example), and the split of a difference into mode
-1's amplitude and phase (against harmonic oscillations with a known ratio and offset, and zero
-with every switch off)."""
+1's envelope and phase from its extrema and zeros (against harmonic oscillations with a known
+ratio and offset, a closed form far past the adiabatic bound, and zero with every switch off)."""
 
 import dataclasses
 
@@ -167,17 +167,57 @@ def harmonic(ratio=1.0, offset=0.0, periods=40, samples=4001):
                     -ratio * OMEGA * np.sin(OMEGA * t + offset))
 
 
+def test_zero_crossings_and_extrema_hand_examples():
+    """y = (1, -1, -3, 1): zeros at 0.5 and 2.75 (linear interpolation). f = cos t on a fine grid:
+    extrema at kπ with abs f = 1 (the Hermite interpolant of (f, ḟ) is exact to O(h⁴))."""
+    np.testing.assert_allclose(switches.zero_crossings([0, 1, 2, 3], [1, -1, -3, 1]),
+                               [0.5, 2.75], rtol=0, atol=1e-15)
+    t = np.linspace(0.0, 10.0, 1001)
+    times, values = switches.extrema(t, np.cos(t), -np.sin(t))
+    np.testing.assert_allclose(times, [0.0, np.pi, 2 * np.pi, 3 * np.pi], atol=1e-6)
+    np.testing.assert_allclose(values, 1.0, atol=1e-9)
+
+
 def test_split_of_a_known_ratio_and_offset():
-    """Reference: f = r cos(ωt + δ) against f = cos(ωt): the amplitude is ln r and the phase δ at
-    every averaged sample, to round-off (r = 1.03, δ = 0.4 rad); the window drops half a period
-    at each end, and mode 1 is adiabatic throughout (whole, stop at the last length)."""
+    """Reference: f = r cos(ωt + δ) against f = cos(ωt): the envelope is ln r at every extremum
+    and the phase δ at every zero (r = 1.03, δ = 0.4 rad), to the interpolation on 100 samples a
+    period, ωh = 0.063: (ωh)³/12 = 2e-5 for a zero found by linear interpolation (where f'' = 0),
+    (ωh)⁴/10 for the Hermite value of an extremum."""
     s = split(STEADY, harmonic(1.03, 0.4), STEADY, harmonic())
-    np.testing.assert_allclose(s.amplitude, np.log(1.03), rtol=0, atol=1e-12)
-    np.testing.assert_allclose(s.phase, 0.4, rtol=0, atol=1e-11)
-    period = 2 * np.pi / OMEGA
-    assert s.whole and s.stop_length == pytest.approx(5.0)
-    assert s.t[0] >= period / 2 and s.t[-1] <= 40 * period - period / 2
-    assert s.t[0] < period / 2 + 0.02 * period
+    omega_h = OMEGA * 40 * 2 * np.pi / OMEGA / 4000
+    np.testing.assert_allclose(s.amplitude, np.log(1.03), rtol=0, atol=omega_h**4 / 10)
+    np.testing.assert_allclose(s.phase, 0.4, rtol=0, atol=omega_h**3 / 12)
+    assert len(s.phase) == 80 and s.zero_length == pytest.approx(5.0)
+
+
+def test_split_is_exact_where_mode_1_is_not_adiabatic():
+    """Reference, a closed form past the adiabatic bound: under L = 2 + 5t the slowness of mode 1,
+    V L / √k_1, grows from 0.007 to 0.9 over 10 s. Against f = A cos Θ (Θ = ∫ω_1 dt, A = L^(1/2)),
+    f = r A cos(Θ + δ) has its zeros where Θ + δ = π/2 + kπ whatever A is, so the phase is δ at
+    every zero to the interpolation (1e-6). Its extrema sit on the same curve as those of A cos Θ,
+    scaled by r, so the envelope is ln r up to the error of interpolating ln A linearly between
+    extrema: (Δt)²/8 max|(ln A)''| over the largest spacing Δt of the paper's extrema, with
+    (ln A)'' = -V²/(2L²). The split reaches the last zero of the run."""
+    case = ap.Case(BEAM, ap.Uniform(2.0, 5.0), [1.0], [0.0], 10.0)
+    t = np.linspace(0.0, 10.0, 200001)
+    L = case.schedule.length(t)
+    omega = np.sqrt(BEAM.stiffness(L, 1)[0])
+    theta = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])
+    A, Adot = np.sqrt(L), 5.0 / (2 * np.sqrt(L))
+
+    def signal(r, d):
+        return solution(case, t, r * A * np.cos(theta + d),
+                        r * (Adot * np.cos(theta + d) - A * omega * np.sin(theta + d)))
+
+    slowness = 5.0 / L / omega
+    assert slowness[-1] > 0.5
+    s = split(case, signal(1.02, 0.3), case, signal(1.0, 0.0))
+    np.testing.assert_allclose(s.phase, 0.3, rtol=0, atol=1e-6)
+    peaks = switches.extrema(t, *signal(1.0, 0.0).f, *signal(1.0, 0.0).fdot)[0]
+    bound = (np.diff(peaks) ** 2 / 8 * 25.0 / (2 * case.schedule.length(peaks[:-1]) ** 2)).max()
+    np.testing.assert_allclose(s.amplitude, np.log(1.02), rtol=0, atol=bound)
+    last_zero = switches.zero_crossings(t, A * np.cos(theta))[-1]
+    assert s.t_phase[-1] == pytest.approx(last_zero) and slowness[t <= last_zero][-1] > 0.4
 
 
 def test_split_with_the_same_model_is_zero():
@@ -187,37 +227,31 @@ def test_split_with_the_same_model_is_zero():
     t = np.linspace(0.0, 30.0, 3001)
     same = ap.integrate(case, t, method="magnus", rtol=1e-7)
     s = split(case, same, case, same)
-    assert s.whole and np.all(s.amplitude == 0.0) and np.all(s.phase == 0.0) and len(s.t) > 100
-
-
-def test_split_stops_where_mode_1_is_no_longer_adiabatic():
-    """Reference: under L = L0 + V t the slowness of mode 1 is V/(L ω_1) = V L / √k_1, which
-    crosses 0.1 at L* = 0.1 √k_1 / V (28 m for the beam of Table 1 at V = 1 m/s): the split stops
-    at the last sample below L*."""
-    case = ap.Case(BEAM, ap.Uniform(2.0, 1.0), [1.0], [0.0], 60.0)
-    t = np.linspace(0.0, 60.0, 20001)
-    L = case.schedule.length(t)
-    omega = np.sqrt(BEAM.stiffness(L, 1)[0])
-    theta = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])
-    s = split(case, solution(case, t, np.cos(theta), -omega * np.sin(theta)),
-              case, solution(case, t, np.cos(theta), -omega * np.sin(theta)))
-    critical = 0.1 * np.sqrt(BEAM.stiffness_law(1)[0][0]) / 1.0
-    assert not s.whole
-    assert s.stop_length < critical <= s.stop_length + 60.0 / 20000 + 1e-9
+    assert np.all(s.amplitude == 0.0) and np.all(s.phase == 0.0) and len(s.t_phase) > 10
 
 
 def test_split_rejects_bad_input():
-    """Other times, another length law, a slowness bound <= 0, a non-solution: ValueErrors."""
+    """Other times, another length law, a non-solution, no zero: ValueErrors."""
     a, b = harmonic(), harmonic(samples=4000)
     with pytest.raises(ValueError, match="same times"):
         split(STEADY, a, STEADY, b)
     other = ap.Case(BEAM, ap.Uniform(5.0, 2e-15), [1.0], [0.0], 100.0)
     with pytest.raises(ValueError, match="length law"):
         split(other, a, STEADY, a)
-    with pytest.raises(ValueError, match="adiabatic"):
-        split(STEADY, a, STEADY, a, adiabatic=0.0)
     with pytest.raises(ValueError, match="paper_solution"):
         split(STEADY, a, STEADY, np.zeros((1, 4001)))
+    short = harmonic(periods=0.2, samples=101)
+    with pytest.raises(ValueError, match="pass zero"):
+        split(STEADY, short, STEADY, short)
+
+
+def test_saturation_of_a_pure_phase_drift():
+    """Reference: cos(x + δ) - cos x = -2 sin(δ/2) sin(x + δ/2), whose largest value is
+    2 abs(sin(δ/2)); checked on a fine grid for δ = 0.222 rad (22.1 %)."""
+    x = np.linspace(0.0, 2 * np.pi, 200001)
+    assert switches.saturation(0.222) == pytest.approx(np.abs(np.cos(x + 0.222) - np.cos(x)).max(),
+                                                       abs=1e-9)
+    assert switches.saturation(-np.pi) == pytest.approx(2.0)
 
 
 @pytest.fixture(scope="module")
@@ -248,18 +282,19 @@ def test_effects_with_every_switch_off_are_exactly_zero(switched_off):
     """Reference: a variant with every switch off is the paper's model, so every measure of its
     effect is exactly 0, and the table says so ('0 (exact)')."""
     e = effects(switched_off)["square", "axial inertia"]
-    assert e.largest == 0.0 and e.end == 0.0 and e.whole
+    assert e.largest == 0.0 and e.end == 0.0
     assert np.all(e.amplitude == 0.0) and np.all(e.phase == 0.0)
     row = effects_table({("square", "axial inertia"): e}).data.splitlines()[2]
-    assert row == ("| square-linear | axial inertia | 0 (exact) | 0 (exact) | 0.00 % (0.00 %) "
-                   "| 0.000 (0.000) | t_end |")
+    assert row.startswith("| square-linear | axial inertia | 0 (exact) | 0 (exact) | 0.00 % "
+                          "(0.00 %) | 0.000 (0.000) | ")
 
 
 def test_effect_of_the_square_linear_axial_force_is_a_phase_drift(switched_off):
     """A property the paper's model cannot have: with the axial force, the square-linear case
     stiffens by a constant 0.72 % (``frequency_changes``), so mode 1's phase runs ahead by about
     (√1.0072 - 1) × the phase it turns through (within 2 %: the coupling of the modes adds
-    0.6 % on the first 30 s), while its amplitude stays (within 1e-3)."""
+    0.6 % on the first 30 s), while its envelope stays (within 3e-3: the ripple of the weaker
+    modes on the extrema of f_1)."""
     paper = switched_off.cases["square"]["paper"]
     axial = with_switches(paper, axial_inertia=True)
     t = switched_off.grids["square"]
@@ -267,21 +302,23 @@ def test_effect_of_the_square_linear_axial_force_is_a_phase_drift(switched_off):
     s = split(axial, ours, paper, theirs)
     turned = switches.modal_oscillation(paper, theirs).phase[0]
     expected = (np.sqrt(1 + frequency_changes()["square", "axial inertia"][0]) - 1) * (
-        np.interp(s.t[-1], t, turned) - turned[0])
+        np.interp(s.t_phase[-1], t, turned) - turned[0])
     assert s.phase[-1] == pytest.approx(expected, rel=0.02)
-    assert np.abs(s.amplitude).max() < 1e-3
+    assert np.abs(s.amplitude).max() < 3e-3
 
 
 def test_drift_figure_draws_each_effect():
-    """The figure has the two panels, one curve per variant drawn, with the split's phase and
-    100 (e^amplitude - 1) against t / t_end."""
+    """The figure has the two panels, one curve per variant drawn: the split's phase at its zeros
+    and 100 (e^amplitude - 1) at its extrema, against t / t_end."""
     t = np.linspace(0.0, 592.0, 5)
-    e = switches.Effect(t=t, amplitude=np.full(5, 0.01), phase=np.linspace(0, 1, 5), whole=True,
-                        stop_length=150.0, largest=0.1, end=0.05)
+    e = switches.Effect(t_phase=t, phase=np.linspace(0, 1, 5), t_amplitude=t[:4],
+                        amplitude=np.full(4, 0.01), zero_length=150.0, peak_length=100.0,
+                        largest=0.1, end=0.05)
     fig = switches.drift_figure({("square", "axial inertia"): e},
                                 curves=[("square", "axial inertia")])
     assert isinstance(fig, Figure)
     left, right = fig.axes
     np.testing.assert_array_equal(left.lines[0].get_xdata(), t / 592.0)
     np.testing.assert_array_equal(left.lines[0].get_ydata(), e.phase)
+    np.testing.assert_array_equal(right.lines[0].get_xdata(), t[:4] / 592.0)
     np.testing.assert_allclose(right.lines[0].get_ydata(), 100 * np.expm1(0.01))

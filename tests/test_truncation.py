@@ -81,9 +81,26 @@ def test_entry_is_a_bound_under_the_floor():
 
 
 def deflection(u):
+    """A one-mode solution at L = 1 m with f_1 = u_tip = u (the hand examples' only mode)."""
     n = len(u)
-    return ap.Solution(np.arange(n, dtype=float), np.zeros((1, n)), np.zeros((1, n)), np.ones(n),
-                       np.array(u, dtype=float))
+    u = np.array(u, dtype=float)
+    return ap.Solution(np.arange(n, dtype=float), u[None, :], np.zeros((1, n)), np.ones(n), u)
+
+
+def test_root_moment_against_a_finite_difference():
+    """Reference: M(0) = EI d2u/dy2 at the root by the one-sided difference
+    (2u_0 - 5u_1 + 4u_2 - u_3)/h^2 of the beam's own deflection u(xi L) (``Beam.displacement``,
+    no second derivative of the shapes), h = 1e-3 L, for f = (1, -0.5, 0.2) at L = 4 m: its
+    error is O(h^2) of the fourth derivative (under 1e-4 relative here); a tether is refused."""
+    beam = ap.Beam(3798.0, 0.599)
+    f, L = np.array([[1.0], [-0.5], [0.2]]), np.array([4.0])
+    solution = ap.Solution(np.array([0.0]), f, np.zeros_like(f), L, np.zeros(1))
+    h = 1e-3
+    u = [beam.displacement(f, L, k * h)[0] for k in range(4)]
+    expected = beam.EI * (2 * u[0] - 5 * u[1] + 4 * u[2] - u[3]) / (h * L[0]) ** 2
+    assert truncation.root_moment(beam, solution)[0] == pytest.approx(expected, rel=1e-4)
+    with pytest.raises(ValueError, match="Beam"):
+        truncation.root_moment(ap.Tether(550.0, 8.3e-3, 1.16e-3), solution)
 
 
 @pytest.fixture
@@ -110,7 +127,13 @@ def test_study_and_tables_hand_example(hand_study):
     np.testing.assert_allclose(s.largest, [0.02, 0.006, 1.4e-3, 5e-4, 3e-6], rtol=0,
                                atol=1e-15)
     assert s.end == [0.0] * 5 and s.u_end == -2.0 and s.need == [4, 8]
-    largest, end = tables(hand_study)
+    largest, moment, end = tables(hand_study)
+    # the uniform beam's root moment: M is proportional to f_1, so it differs as the deflection
+    np.testing.assert_allclose(hand_study["uniform", "paper"].moment, s.largest, rtol=0,
+                               atol=1e-15)  # the round-off of 4 + 4 e_n - 4, as above
+    assert hand_study["tether", "paper"].moment is None
+    assert moment.data.splitlines()[2:] == ["| uniform | both (identical) | 2e-02 | 6e-03 "
+                                            "| 1e-03 | 5e-04 | < 1e-04 | 4 | 8 |"]
     rows = largest.data.splitlines()
     assert rows[0] == ("| case | model | n = 3 | n = 4 | n = 6 | n = 8 | n = 10 | n for 1 % "
                        "| n for 0.1 % |")

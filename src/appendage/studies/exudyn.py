@@ -179,13 +179,13 @@ def peer_table(checks):
 
 def quoted(data, checks):
     """The numbers the page's prose quotes from the data file and ``peer_check``, formatted, by
-    glue name (without the page's prefix: 'exudyn_axial_min', ...)."""
+    glue name (without the page's prefix: 'exudyn_paper_min', ...): with the largest mesh
+    uncertainty, the range of mode 1's ``cycles`` over the runs, and the Greenhill buckling
+    length (``buckling.buckling_length``) of the fastest exponential run."""
     p, accelerated = data.parameters, moving(checks).values()
     uniform = next(c for c in checks.values() if isinstance(c.schedule, Uniform))
-    axial = [c.error["axial inertia"] for c in accelerated]
     paper = [c.error["paper"] for c in accelerated]
-    text = {"axial_min": _share(min(axial)), "axial_max": _share(max(axial)),
-            "paper_min": _share(min(paper)), "paper_max": _share(max(paper)),
+    text = {"paper_min": _share(min(paper)), "paper_max": _share(max(paper)),
             "uniform": _share(uniform.error["paper"]), "version": data.versions["exudyn"],
             "EI": f"{p['EI_N_m2']:g}", "m": f"{p['m_kg_per_m']:g}", "EA": sci(p["EA_N"], 0),
             "L0": f"{p['L0_m']:g}", "Lend": f"{p['L_end_m']:g}", "a": f"{p['amplitude_a']:g}",

@@ -31,6 +31,7 @@ from ..envelopes import (
     log_length_times,
     modal_frequency,
     modal_oscillation,
+    phase_average,
     phase_times,
 )
 from ..figures import CYCLE, DPI, number, percent, sci
@@ -183,24 +184,27 @@ def largest_difference(solution, reference):
 
 
 def zero_crossings(t, y):
-    """The times (s) at which ``y`` changes sign between two samples, by linear interpolation
-    (a sample exactly at zero counts once, at its own time): 1-D array, increasing."""
+    """The times (s) at which ``y`` changes sign between two samples, by linear interpolation,
+    and those of the samples where it is exactly zero: 1-D array, increasing."""
     t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
-    k = np.nonzero(np.signbit(y[1:]) != np.signbit(y[:-1]))[0]
-    k = k[y[k + 1] != 0]
-    return t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+    k = np.nonzero(y[:-1] * y[1:] < 0)[0]
+    crossed = t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+    return np.sort(np.concatenate([crossed, t[y == 0]]))
 
 
 def extrema(t, f, fdot):
-    """(times (s), abs f there) at the zeros of ``fdot`` (the extrema of f), each located by
-    linear interpolation of ḟ and valued by the cubic Hermite interpolant of (f, ḟ) there."""
+    """(times (s), abs f there) at the zeros of ``fdot`` (the extrema of f): a sign change of ḟ
+    located by linear interpolation and valued by the cubic Hermite interpolant of (f, ḟ) there,
+    a sample with ḟ exactly zero taken as it is. Both 1-D arrays, in increasing time."""
     t, f, fdot = (np.asarray(x, dtype=float) for x in (t, f, fdot))
-    k = np.nonzero(np.signbit(fdot[1:]) != np.signbit(fdot[:-1]))[0]
-    k = k[fdot[k + 1] != fdot[k]]
+    k = np.nonzero(fdot[:-1] * fdot[1:] < 0)[0]
     s, h = -fdot[k] / (fdot[k + 1] - fdot[k]), t[k + 1] - t[k]
     value = ((2 * s**3 - 3 * s**2 + 1) * f[k] + (s**3 - 2 * s**2 + s) * h * fdot[k]
              + (3 * s**2 - 2 * s**3) * f[k + 1] + (s**3 - s**2) * h * fdot[k + 1])
-    return t[k] + s * h, np.abs(value)
+    still = fdot == 0
+    times = np.concatenate([t[k] + s * h, t[still]])
+    order = np.argsort(times)
+    return times[order], np.abs(np.concatenate([value, f[still]]))[order]
 
 
 @dataclass(frozen=True, eq=False)
@@ -212,7 +216,9 @@ class Split:
     (positive: the fuller model runs ahead), at the paper's zeros ``t_phase`` (s).
     ``amplitude``: ln(e'/e) of the envelopes of abs f_1 (each model's extrema, interpolated
     linearly in ln between them) at the paper's extrema ``t_amplitude`` (s), up to the last
-    extremum both models reach. ``zero_length``, ``peak_length``: L (m) at the last zero and
+    extremum both models reach, averaged over 2π of Θ (``envelopes.phase_average``, the window
+    cut at the ends), which removes the alternation of a maximum and a minimum that an offset
+    of f_1 makes. ``zero_length``, ``peak_length``: L (m) at the last zero and
     the last extremum compared."""
 
     t_phase: np.ndarray
@@ -250,14 +256,15 @@ def split(case, solution, paper, paper_solution):
     omega = modal_frequency(paper, t, 1)[0]
     bare = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])
     theirs, ours = (np.interp(z[:count], t, bare) for z in zeros)
-    last = min(p[0][-1] for p in peaks)
-    times = peaks[0][0][peaks[0][0] <= last]
-    if times[-1] < last:
-        times = np.append(times, last)
+    first, last = max(p[0][0] for p in peaks), min(p[0][-1] for p in peaks)
+    times = np.unique(np.concatenate([[first, last], peaks[0][0][(peaks[0][0] >= first)
+                                                                 & (peaks[0][0] <= last)]]))
     envelope = [np.interp(times, p[0], np.log(p[1])) for p in peaks]
+    # a maximum and a minimum of f_1 differ by its offset: average over 2π of Θ
+    amplitude = phase_average(np.interp(times, t, bare), envelope[1] - envelope[0])
     length = paper.schedule.length
     return Split(t_phase=zeros[0][:count], phase=theirs - ours, t_amplitude=times,
-                 amplitude=envelope[1] - envelope[0],
+                 amplitude=amplitude,
                  zero_length=float(length(zeros[0][count - 1])),
                  peak_length=float(length(last)))
 
@@ -322,6 +329,21 @@ def turned(runs, name):
     return float(np.abs(theta[0, -1] - theta[0, 0]))
 
 
+def slow_length(runs, name, adiabatic=ADIABATIC):
+    """L (m) at which mode 1's slowness abs(L̇/L)/ω_1 in the paper's model of case ``name`` first
+    reaches ``adiabatic`` (interpolated on ``runs``' grid), or None if it never does."""
+    case, t = runs.cases[name]["paper"], runs.grids[name]
+    L = case.schedule.length(t)
+    slowness = np.abs(case.schedule.rate(t)) / L / modal_frequency(case, t, 1)[0]
+    above = np.nonzero(slowness >= adiabatic)[0]
+    if not len(above):
+        return None
+    k = above[0]
+    if k == 0:
+        return float(L[0])
+    return float(np.interp(adiabatic, slowness[k - 1:k + 1], L[k - 1:k + 1]))
+
+
 def quoted(runs, changes, measured):
     """The numbers the page's prose quotes from this study (``runs``, ``frequency_changes`` and
     ``effects``), formatted, by glue name (without the page's prefix)."""
@@ -331,8 +353,14 @@ def quoted(runs, changes, measured):
     tether = runs.cases["tether"]["paper"]
     exp_paper, exp_axial = (runs.solutions["exponential", label, 3] for label in
                             ("paper", "axial inertia"))
+    difference = exp_axial.deflection - exp_paper.deflection
+    exponential, t = runs.cases["exponential"]["paper"], runs.grids["exponential"]
+    omega = modal_frequency(exponential, t, 1)[0]
+    bare = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])
+    after_zero = bare[-1] - np.interp(exp_.t_phase[-1], t, bare)
     text = {
-        "rtol": sci(runs.rtol, 0), "samples": f"{len(runs.grids['uniform'])}",
+        "rtol": sci(runs.rtol, 0), "adiabatic": f"{ADIABATIC:g}",
+        "samples": f"{len(runs.grids['uniform'])}",
         "size_exp_end": percent(-changes["exponential", "axial inertia"][1], 0),
         "size_square": percent(changes["square", "axial inertia"][0], 2),
         "size_weight_start": percent(changes["tether", "tether weight"][0], 1),
@@ -350,6 +378,10 @@ def quoted(runs, changes, measured):
         "exp_u_end_paper": f"{exp_paper.deflection[-1]:.3f}",
         "exp_u_end_axial": f"{exp_axial.deflection[-1]:.3f}",
         "exp_f1_end": signed(100 * (exp_axial.f[0, -1] / exp_paper.f[0, -1] - 1), 1, " %"),
+        "exp_largest_length": f"{exp_paper.length[np.argmax(np.abs(difference))]:.0f}",
+        "exp_slow_length": number(slow, 0) if (slow := slow_length(runs, "exponential"))
+        else "never",
+        "exp_after_zero": f"{after_zero:.1f}",
         "square_largest": percent(sq.largest, 1), "square_phase": signed(sq.phase[-1]),
         "square_saturation": percent(saturation(sq.phase[-1]), 1),
         "square_envelope": signed(100 * envelope_change(sq), 2, " %"),

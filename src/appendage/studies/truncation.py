@@ -108,7 +108,7 @@ def study(runs, modes=MODES, reference=REFERENCE):
     for name in runs.cases:
         for label in ("paper", FULLEST[name]):
             if (name, label, reference) in runs.solutions:
-                system = runs.cases[name][label].system
+                system = runs.cases[name]["paper"].system  # the switches keep EI
                 result[name, label] = errors(
                     {n: runs.solutions[name, label, n] for n in modes},
                     runs.solutions[name, label, reference],
@@ -159,11 +159,13 @@ def quoted(result, cases=None, reference=REFERENCE):
             "beam_need_01": ", ".join(sorted({str(k) for k in over(False, lambda s: s.need[1])})),
             "tether_need_1": ", ".join(sorted({str(k) for k in over(True, lambda s: s.need[0])})),
             "tether_need_01": ", ".join(sorted({str(k) for k in over(True, lambda s: s.need[1])})),
-            "moment_n3": sci(max(over(False, lambda s: s.moment[0])), 1),
-            "moment_n6": sci(max(over(False, lambda s: s.moment[2])), 1),
-            "tip_n6": sci(max(over(False, lambda s: s.largest[2])), 1),
-            "moment_need_01": ", ".join(sorted({str(needed(s.moment, LEVELS[1], s.modes))
-                                                for s in over(False, lambda s: s)}))}
+            "moment_need_01": str(max(needed(s.moment, LEVELS[1], s.modes)
+                                      for s in over(False, lambda s: s)))}
+    # the beam whose root moment converges most slowly, its moment and tip at n = 3 and 6
+    slowest = max(over(False, lambda s: s), key=lambda s: s.moment[0])
+    six = slowest.modes.index(6)
+    text.update({"moment_n3": sci(slowest.moment[0], 1), "moment_n6": sci(slowest.moment[six], 1),
+                 "tip_n6": sci(slowest.largest[six], 1)})
     for kind, name in (("beam", "uniform"), ("tether", "tether")):
         system = cases[name]["paper"].system
         A, _ = system.matrices(reference)
@@ -190,7 +192,7 @@ def figure(result, levels=LEVELS, floor=FLOOR):
         handles.append(Line2D([], [], color=color, label=LABELS[name]))
     for level, style in zip(levels, (":", "-."), strict=True):
         ax.axhline(level, color="0.3", linestyle=style, linewidth=1.0)
-        ax.text(7.0, level * 1.15, percent(level, 1), va="bottom", ha="center", fontsize=10)
+        ax.text(9.0, level * 1.15, percent(level, 1), va="bottom", ha="center", fontsize=10)
     ax.axhspan(1e-8, floor, color="0.92", zorder=0)
     ax.set_ylim(1e-7, 0.1)
     ax.set_xticks(next(iter(result.values())).modes)
