@@ -257,6 +257,8 @@ def split(case, solution, paper, paper_solution):
     bare = np.concatenate([[0.0], np.cumsum((omega[1:] + omega[:-1]) / 2 * np.diff(t))])
     theirs, ours = (np.interp(z[:count], t, bare) for z in zeros)
     first, last = max(p[0][0] for p in peaks), min(p[0][-1] for p in peaks)
+    if last <= first:
+        raise ValueError("the extrema of the two solutions must overlap in time")
     times = np.unique(np.concatenate([[first, last], peaks[0][0][(peaks[0][0] >= first)
                                                                  & (peaks[0][0] <= last)]]))
     envelope = [np.interp(times, p[0], np.log(p[1])) for p in peaks]
