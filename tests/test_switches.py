@@ -99,13 +99,14 @@ def test_frequency_changes_match_the_closed_forms():
       k_1 = 3 m_s Ω² π² / ρ, i.e. (2π²/3 - 1/2) ρ L / (2 m_s π²);
     - tether reeling: -(L̈/L)(E_11 + j_1/L) L / k_1 with E_11 = π²/2, j_1 = (m_s/ρ) π², L̈ = c² L,
       i.e. -c² (ρL/2 + m_s) / (3 m_s Ω²);
+    - orbit stiffness: Ω² / k_1 L = ρL / (3 m_s π²);
     all to 1e-12 relative or 1e-14 absolute (the change is (ω'/ω)² - 1, whose round-off is some
     machine epsilons of the ratio, ~1); the combination "all" is not a single term and is left
     out."""
     changes = frequency_changes()
     assert set(changes) == {("uniform", "axial inertia"), ("exponential", "axial inertia"),
                             ("square", "axial inertia"), ("tether", "tether weight"),
-                            ("tether", "axial inertia")}
+                            ("tether", "axial inertia"), ("tether", "orbit stiffness")}
     assert np.all(changes["uniform", "axial inertia"] == 0.0)
     E11 = beam_axial_matrix(1)[0, 0]
     lam4 = ap.cantilever_roots(1)[0] ** 4
@@ -124,6 +125,8 @@ def test_frequency_changes_match_the_closed_forms():
     np.testing.assert_allclose(changes["tether", "tether weight"], weight, **close)
     reeling = -(c**2) * (rho * L / 2 + ms) / (3 * ms * Omega**2)
     np.testing.assert_allclose(changes["tether", "axial inertia"], reeling, **close)
+    np.testing.assert_allclose(changes["tether", "orbit stiffness"], rho * L / (3 * ms * np.pi**2),
+                               **close)
 
 
 def test_frequency_table_rows():
