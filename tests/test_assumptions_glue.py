@@ -110,6 +110,12 @@ def test_switches_quoted_values_read_back(short):
     assert value(q["square_saturation"]) == pytest.approx(
         2 * abs(np.sin(square.phase[-1] / 2)), abs=5e-4)
     assert value(q["all_envelope"]) == pytest.approx(np.expm1(both.amplitude[-1]), abs=5e-4)
+    orbit = effects["tether", "orbit stiffness"]
+    assert value(q["orbit_phase"]) == pytest.approx(orbit.phase[-1], abs=0.005)
+    assert value(q["orbit_largest"]) == pytest.approx(orbit.largest, abs=0.005)
+    # the orbit stiffness's share of ω_1² at the start, ρ L / (3 m_s π²) written out (Table 2)
+    assert value(q["size_orbit_start"]) == pytest.approx(8.3e-3 * 20e3 / (3 * 550 * np.pi**2),
+                                                         abs=5e-4)
     assert value(q["exp_end"]) == pytest.approx(effects["exponential", "axial inertia"].end,
                                                 abs=5e-4)
 

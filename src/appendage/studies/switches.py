@@ -351,8 +351,8 @@ def quoted(runs, changes, measured):
     """The numbers the page's prose quotes from this study (``runs``, ``frequency_changes`` and
     ``effects``), formatted, by glue name (without the page's prefix)."""
     exp_, sq = measured["exponential", "axial inertia"], measured["square", "axial inertia"]
-    weight, inertia, both = (measured["tether", k] for k in ("tether weight", "axial inertia",
-                                                             "all"))
+    weight, inertia, orbit, both = (measured["tether", k] for k in
+                                    ("tether weight", "axial inertia", "orbit stiffness", "all"))
     tether = runs.cases["tether"]["paper"]
     exp_paper, exp_axial = (runs.solutions["exponential", label, 3] for label in
                             ("paper", "axial inertia"))
@@ -370,6 +370,8 @@ def quoted(runs, changes, measured):
         "size_weight_end": percent(changes["tether", "tether weight"][1], 1),
         "size_inertia_start": percent(-changes["tether", "axial inertia"][0], 1),
         "size_inertia_end": percent(-changes["tether", "axial inertia"][1], 1),
+        "size_orbit_start": percent(changes["tether", "orbit stiffness"][0], 1),
+        "size_orbit_end": percent(changes["tether", "orbit stiffness"][1], 2),
         # the subsatellite's share of the reeling term, c² / 3Ω² (j_1 / L against k_1 / L)
         "size_subsatellite": percent(tether.schedule.rate_constant**2
                                      / (3 * tether.system.Omega**2), 1),
@@ -391,6 +393,8 @@ def quoted(runs, changes, measured):
         "square_amplitude": percent(np.expm1(np.abs(sq.amplitude).max()), 2),
         "weight_phase": signed(weight.phase[-1]), "inertia_phase": signed(inertia.phase[-1]),
         "all_phase": signed(both.phase[-1]), "all_phase_max": f"{np.abs(both.phase).max():.2f}",
+        "orbit_phase": signed(orbit.phase[-1]), "orbit_largest": percent(orbit.largest, 0),
+        "orbit_envelope": signed(100 * envelope_change(orbit), 1, " %"),
         "weight_largest": percent(weight.largest, 0),
         "inertia_largest": percent(inertia.largest, 0),
         "inertia_envelope": signed(100 * envelope_change(inertia), 1, " %"),
@@ -413,7 +417,8 @@ def fullest_difference(runs, name, n=20):
 
 
 DRIFT_CURVES = (("exponential", "axial inertia"), ("square", "axial inertia"),
-                ("tether", "tether weight"), ("tether", "axial inertia"), ("tether", "all"))
+                ("tether", "tether weight"), ("tether", "axial inertia"),
+                ("tether", "orbit stiffness"), ("tether", "all"))
 """The variants the drift figure draws (the uniform extension's effect is zero)."""
 
 
