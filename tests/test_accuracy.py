@@ -1,5 +1,7 @@
 """appendage.studies.accuracy: the error summary against errors computed here by hand on a
-comparison with known differences, and the cross-checks on the paper's tether case."""
+comparison with known differences, the cross-checks on the paper's tether case, the final peak
+on hand examples, mode 1's offsets on Eq. 31 with constants written into it by hand, and the end
+changes of the square-linear case against its exact Eq. 29."""
 
 from dataclasses import replace
 from types import SimpleNamespace
@@ -8,7 +10,16 @@ import numpy as np
 import pytest
 
 import appendage as ap
-from appendage.studies.accuracy import cross_checks, error_summary, error_table
+from appendage.figures import percent
+from appendage.studies.accuracy import (
+    EndChange,
+    cross_checks,
+    end_changes,
+    error_summary,
+    error_table,
+    final_peak,
+    mode1_offset,
+)
 
 # the tether's asymptotic form is outside its range early in the run (the tether page says so)
 pytestmark = pytest.mark.filterwarnings("ignore::appendage.AsymptoticValidityWarning")
@@ -55,3 +66,72 @@ def test_a_wrong_bessel_value_is_caught(tether_comparison):
     off = replace(bessel, deflection=bessel.deflection + 1e-6 * tether_comparison.peak)
     checks = cross_checks(replace(tether_comparison, bessel=off), stop=1.0, every=3)
     assert checks.bessel_libraries > 9e-7
+
+
+def test_the_final_peak_is_the_largest_deflection_since_the_last_change_of_sign():
+    # u = cos t, by hand: on [0, 7] the last change of sign is at 3π/2 and the crest at 2π
+    # follows (1); on [0, 6] u is still rising at the end (cos 6); 1 + t never changes sign
+    t = np.linspace(0.0, 7.0, 7001)
+    assert final_peak(t, np.cos(t)) == pytest.approx(1.0, abs=1e-6)
+    t6 = np.linspace(0.0, 6.0, 6001)
+    assert final_peak(t6, -np.cos(t6)) == pytest.approx(np.cos(6.0), abs=1e-12)
+    assert final_peak(t6, 1.0 + t6) == pytest.approx(7.0)
+    with pytest.raises(ValueError, match="increase strictly"):
+        final_peak(t6[::-1], np.cos(t6))
+
+
+def _eq31_mode1(case, t, psi, amplitude):
+    """Mode 1 of Eq. 31 with the constants (A, Ψ) = (amplitude(t), psi(t)) written into it in the
+    osculating form (ḟ as if they were constant): the recovered offsets must be exactly these."""
+    law, (A, B) = case.schedule, case.system.matrices(1)
+    w = np.sqrt(case.system.stiffness(law.L0, 1)[0] * law.L0**4 / law.c**2 - B[0, 0] / 4 - 0.25)
+    L = law.length(t)
+    s = np.log(L**2)
+    f = L * amplitude * np.cos(w * s + psi)  # e^(s/2) = L
+    dfds = L * amplitude * (0.5 * np.cos(w * s + psi) - w * np.sin(w * s + psi))
+    fdot = dfds * law.c / L**2
+    return ap.Solution(t=t, f=f[None], fdot=fdot[None], length=L, deflection=2 * f / np.sqrt(L))
+
+
+def test_mode_1_offsets_recover_the_constants_of_eq31():
+    case = ap.paper_case("square")  # mode 1 only: a one-mode solution
+    t = np.linspace(0.0, case.t_end, 4001)
+    phase, amplitude = mode1_offset(case, _eq31_mode1(case, t, 0.3 + 0.1 * t / case.t_end,
+                                                      0.2 * (1 + 0.05 * np.sin(t / 50))))
+    assert np.abs(phase - 0.1 * t / case.t_end).max() < 1e-12
+    assert np.abs(amplitude - 0.05 * np.sin(t / 50)).max() < 1e-12
+    # the control: the package's own Eq. 31 has constant constants
+    exact = ap.uncoupled(case, t, form="bessel")
+    assert max(np.abs(v).max() for v in mode1_offset(case, exact)) < 1e-12
+
+
+def test_mode_1_offsets_vanish_on_the_exact_uncoupled_bessel_solution():
+    # the control of the osculating constants on Eq. 15: zero to round-off; a solution whose
+    # mode 1 is scaled by 1.01 after the start must show an amplitude change of 1 %
+    case = ap.paper_case("uniform")
+    t = np.linspace(0.0, case.t_end, 3001)
+    exact = ap.uncoupled(case, t)
+    assert max(np.abs(v).max() for v in mode1_offset(case, exact)) < 1e-9
+    scale = np.where(t > 0, 1.01, 1.0)
+    jumped = replace(exact, f=exact.f * scale, fdot=exact.fdot * scale)
+    phase, amplitude = mode1_offset(case, jumped)
+    assert np.abs(amplitude[1:] - 0.01).max() < 1e-9 and np.abs(phase).max() < 1e-9
+
+
+def test_the_end_changes_of_the_square_linear_case():
+    # Eq. 31 is its own asymptotic form: that row is zero; the coupling row against the exact
+    # coupled Eq. 29 (matrix exponential) in place of the integrator, to its error (rtol 1e-10)
+    comparison = ap.compare(ap.paper_case("square"), n_dense=4001, n_sampled=101, n_window=11)
+    ends = end_changes(comparison)
+    assert ends["asymptotic - Bessel"] == EndChange(0.0, 0.0, 0.0)
+    t = comparison.t
+    exact = ap.square_exact(comparison.case, t)
+    eq31 = ap.uncoupled(comparison.case, t)
+    coupling = ends["Bessel - numerical"]
+    assert coupling.peak == pytest.approx(
+        final_peak(t, eq31.deflection) / final_peak(t, exact.deflection) - 1, abs=1e-7)
+    assert coupling.phase == pytest.approx(-mode1_offset(comparison.case, exact)[0][-1], abs=1e-7)
+    assert coupling == ends["asymptotic - numerical"]
+    table = error_table(error_summary(comparison), 4, lambda time: "never", ends).data
+    assert "| mode 1 at the end: phase (rad) |" in table and f"| {percent(coupling.peak, 2)} |" \
+        in table
