@@ -11,6 +11,7 @@ import pytest
 
 import appendage as ap
 from appendage.figures import percent
+from appendage.studies import square_linear
 from appendage.studies.accuracy import (
     EndChange,
     cross_checks,
@@ -83,8 +84,7 @@ def test_the_final_peak_is_the_largest_deflection_since_the_last_change_of_sign(
 def _eq31_mode1(case, t, psi, amplitude):
     """Mode 1 of Eq. 31 with the constants (A, Ψ) = (amplitude(t), psi(t)) written into it in the
     osculating form (ḟ as if they were constant): the recovered offsets must be exactly these."""
-    law, (A, B) = case.schedule, case.system.matrices(1)
-    w = np.sqrt(case.system.stiffness(law.L0, 1)[0] * law.L0**4 / law.c**2 - B[0, 0] / 4 - 0.25)
+    law, w = case.schedule, square_linear.eigen_analysis(case).uncoupled[0]  # (D_11 - 1/4)^(1/2)
     L = law.length(t)
     s = np.log(L**2)
     f = L * amplitude * np.cos(w * s + psi)  # e^(s/2) = L
