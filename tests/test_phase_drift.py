@@ -82,12 +82,12 @@ def test_an_oscillation_with_the_coupling_strength_is_tracked():
         drift.tracking(200.0, 300.0)
 
 
-def test_the_description_and_bad_input():
+def test_the_control_and_bad_input():
+    """The exact uncoupled solution against itself: its osculating constants are constant, so
+    the control is at round-off (bound 1e-12, as the case pages assert)."""
     exact = ap.uncoupled(CASE, T, form="bessel", library="scipy")
     comparison = SimpleNamespace(case=CASE, numerical=exact, bessel=exact)
-    text = phase_drift(comparison).describe().splitlines()
-    assert text[0] == "control, exact uncoupled solution: constants constant to < 1e-12: True"
-    assert text[1].startswith("mode 1 over ") and len(text) == 5
+    assert phase_drift(comparison).control < 1e-12
     for kwargs, message in (({"mode": 3}, "mode must be an integer in \\[1, 2\\]"),
                             ({"neighbour": 1}, "neighbour must be another mode"),
                             ({"min_points": 10_000}, "no beat cycle is resolved")):

@@ -61,17 +61,6 @@ averaged over the beat cycles with mode ``neighbour``.
         """The number of beat cycles resolved and averaged over."""
         return len(self.cycle_t)
 
-    def describe(self):
-        """The verdicts as the case pages print them: five lines of text (the control as the
-        bound 1e-12 it must meet)."""
-        return "\n".join([
-            f"control, exact uncoupled solution: constants constant to < 1e-12: "
-            f"{self.control < 1e-12}",
-            f"mode {self.mode} over {self.cycles} resolved beat cycles:",
-            f"  cycle-mean phase offset at most {self.drift:.4f} rad",
-            f"  oscillation about it up to {self.largest_swing:.4f} rad",
-            f"  cycle-mean amplitude ratio within {self.amplitude_drift:.1e} of 1"])
-
     def tracking(self, start, stop):
         """The largest swing × z (rad) at the times in (``start``, ``stop``] s: constant if the
         oscillation follows the coupling strength 1/z."""
