@@ -8,13 +8,20 @@ Figures carry no parameters in their titles (the book's captions state them) and
 legends outside the data."""
 
 import functools
+import re
+import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 from cycler import cycler
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import PathCollection
+from matplotlib.contour import ContourSet
+from matplotlib.figure import Figure
+from matplotlib.text import Text
 from matplotlib.ticker import FuncFormatter, MaxNLocator
+from matplotlib.transforms import Bbox
 
 from .analytical import closed_form
 from .paper import FIGURES
@@ -34,7 +41,7 @@ CYCLE = [("#0072B2", "-"), ("#D55E00", (0, (5, 2))), ("#009E73", (0, (1, 1.3))),
 STYLE = {
     "figure.dpi": DPI, "savefig.dpi": DPI, "figure.facecolor": "white",
     "savefig.facecolor": "white", "axes.facecolor": "white", "font.size": 10,
-    "axes.titlesize": "medium", "legend.fontsize": "small", "legend.frameon": False,
+    "axes.titlesize": "medium", "legend.fontsize": 9, "legend.frameon": False,
     "lines.linewidth": 1.2, "axes.grid": True, "axes.axisbelow": True, "grid.color": "0.9",
     "grid.linewidth": 0.6,
     "axes.prop_cycle": (cycler(color=[c for c, _ in CYCLE])
@@ -63,8 +70,280 @@ _EXTRA_STYLES = [dict(color=COLORS["purple"], linestyle=(0, (6, 2, 1, 2)), linew
 
 
 def use_book_style():
-    """Apply ``STYLE`` to matplotlib, for a notebook's own figures."""
+    """Apply ``STYLE`` to matplotlib, for a notebook's own figures, and, in IPython, check every
+    figure shown (``install_figure_check``)."""
     plt.rcParams.update(STYLE)
+    install_figure_check()
+
+
+DISPLAY_WIDTH = 672
+"""CSS pixels across which the book shows a figure: the width of the article column of
+sphinx-book-theme in a 1280-px browser window (measured with Chromium in the built book; images
+there have ``max-width: 100%`` and fill the column). The column is 768 px at 1400, 608 px at
+1200 and 640 px at 960 (the theme's narrowest desktop columns, just above the breakpoints where
+a sidebar folds away), so a text at the bound below shows at 8.1 px in a 1200-px window.
+``tests/test_browser.py`` checks that every figure of the built book shows at least this wide."""
+
+MIN_TEXT_PX = 9.0
+"""Smallest size (CSS px, the font's em) of a figure's text as displayed. The book's prose is
+16 px and its smallest printed text (captions, footers) about 12 px; at 9 px the x-height of
+DejaVu Sans is 5 px, the least at which e, c, o and the digits 3, 6, 8, 9 stay distinct on a
+96-dpi screen, and a figure's ticks and legend are read as closely as its prose. It is the bound
+the book's figure rules (issue 15) set."""
+
+_TEX_IN_PLAIN_TEXT = re.compile(r"[A-Za-z0-9)\]}][_^][A-Za-z0-9{(\-]|\\[A-Za-z]+")
+_MATH_SEGMENT = re.compile(r"(?<!\\)\$.*?(?<!\\)\$")
+
+
+def displayed_scale(fig, renderer=None):
+    """CSS pixels per point at which the book shows ``fig``: saved at its dpi with
+    ``bbox_inches="tight"`` (the inline backend's PNG, which myst-nb glues), the image is
+    (tight width + 2 ``savefig.pad_inches``) x dpi pixels wide and the column shows it at
+    ``DISPLAY_WIDTH`` CSS px, or at its own width if narrower."""
+    renderer = renderer or _renderer(fig)
+    width = fig.get_tightbbox(renderer).width + 2 * plt.rcParams["savefig.pad_inches"]
+    return min(DISPLAY_WIDTH, width * fig.dpi) / (72.0 * width)
+
+
+def _renderer(fig):
+    if not hasattr(fig.canvas, "get_renderer"):
+        FigureCanvasAgg(fig)
+    fig.canvas.draw()
+    return fig.canvas.get_renderer()
+
+
+def _drawn_texts(fig):
+    """Draw ``fig`` and return (renderer, the non-empty texts the draw actually drew, in order):
+    tick labels outside the view limits and hidden texts are not drawn, so not checked."""
+    drawn = {}
+    draw = Text.draw
+
+    def recording(text, renderer):
+        if text.get_visible() and text.get_text().strip():
+            drawn.setdefault(id(text), text)
+        return draw(text, renderer)
+
+    Text.draw = recording
+    try:
+        renderer = _renderer(fig)
+    finally:
+        Text.draw = draw
+    return renderer, list(drawn.values())
+
+
+def _describe(text):
+    return repr(text.get_text().replace("\n", " ")[:60])
+
+
+def _crosses(points, box):
+    """True if the polyline ``points`` ((N, 2) display coordinates, NaN breaks it) has a segment
+    meeting the rectangle ``box`` (Liang-Barsky clipping, all segments at once)."""
+    a, b = points[:-1], points[1:]
+    keep = np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
+    a, b = a[keep], b[keep]
+    if not len(a):
+        return _marks_in(points, box, 0.0)
+    d = b - a
+    t0, t1 = np.zeros(len(a)), np.ones(len(a))
+    for axis, low, high in ((0, box.x0, box.x1), (1, box.y0, box.y1)):
+        for p, q in ((-d[:, axis], a[:, axis] - low), (d[:, axis], high - a[:, axis])):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                r = q / p
+            t0 = np.where(p < 0, np.maximum(t0, r), t0)
+            t1 = np.where(p > 0, np.minimum(t1, r), t1)
+            t0 = np.where((p == 0) & (q < 0), 2.0, t0)
+    return bool(np.any(t0 <= t1))
+
+
+def _marks_in(points, box, radius):
+    """True if a marker of ``radius`` (display px) at one of ``points`` overlaps ``box``."""
+    x, y = np.asarray(points, float).T
+    return bool(np.any((x >= box.x0 - radius) & (x <= box.x1 + radius)
+                       & (y >= box.y0 - radius) & (y <= box.y1 + radius)))
+
+
+def _data_paths(ax, renderer):
+    """(artist, polylines, markers, areas) of what ``ax`` draws as data, in display coordinates:
+    its lines (polylines) and their markers ((points, radius in px), or None), scatter points,
+    line and contour collections and filled bands such as fill_between's (areas, as Paths); not
+    a filled contour map, a patch or an image, on which texts may sit."""
+    pixels = renderer.points_to_pixels(1.0)
+    for line in ax.get_lines():
+        if not line.get_visible():
+            continue
+        xy = line.get_transform().transform(np.column_stack(line.get_data()).astype(float))
+        marker = line.get_marker() not in (None, "None", "none", "", " ")
+        drawn = line.get_linestyle() not in ("None", "none", "", " ")
+        yield (line, [xy] if drawn else [],
+               (xy, line.get_markersize() * pixels / 2) if marker else None, [])
+    for collection in ax.collections:
+        if not collection.get_visible() or (isinstance(collection, ContourSet)
+                                            and collection.filled):
+            continue
+        if isinstance(collection, PathCollection):   # scatter: markers at the offsets
+            sizes = collection.get_sizes()
+            radius = float(np.sqrt(sizes.max())) * pixels / 2 if len(sizes) else 0.0
+            points = collection.get_offset_transform().transform(collection.get_offsets())
+            yield collection, [], (points, radius), []
+            continue
+        paths = [collection.get_transform().transform_path(p) for p in collection.get_paths()]
+        polylines = [poly for path in paths for poly in path.to_polygons(closed_only=False)]
+        filled = len(collection.get_facecolor()) and np.any(collection.get_facecolor()[:, 3] > 0)
+        yield collection, polylines, None, paths if filled else []
+
+
+def _text_boxes(fig, texts, renderer):
+    """(description, box, owner) of each legend and of each drawn text not inside a legend."""
+    legends = [*fig.legends, *(ax.get_legend() for ax in fig.axes if ax.get_legend())]
+    inside = set()
+    boxes = []
+    for legend in legends:
+        if legend.get_visible():
+            inside |= {id(t) for t in (*legend.get_texts(), legend.get_title())}
+            first = next((t.get_text() for t in legend.get_texts()), "")
+            boxes.append((f"the legend {first[:40]!r}…", legend.get_window_extent(renderer),
+                          legend))
+    boxes += [(f"the text {_describe(text)}", text.get_window_extent(renderer), text)
+              for text in texts if id(text) not in inside]
+    return boxes
+
+
+def _overlaps(fig, texts, renderer):
+    problems = []
+    boxes = _text_boxes(fig, texts, renderer)
+    for ax in fig.axes:
+        for artist, polylines, marks, areas in _data_paths(ax, renderer):
+            clip = artist.get_clip_box() if artist.get_clip_on() else None
+            own = set(map(id, getattr(artist, "labelTexts", [])))
+            label = artist.get_label()
+            name = f"the curve {label!r}" if label and not label.startswith("_") else \
+                f"a {type(artist).__name__}"
+            for description, box, owner in boxes:
+                if id(owner) in own:
+                    continue
+                area = Bbox.intersection(box, clip) if clip is not None else box
+                if area is None or area.width <= 0 or area.height <= 0:
+                    continue
+                if any(_crosses(p, area) for p in polylines) or any(
+                        path.contains_point(((area.x0 + area.x1) / 2, (area.y0 + area.y1) / 2))
+                        for path in areas):
+                    problems.append(f"{name} is drawn across {description}")
+                elif marks is not None and _marks_in(marks[0], area, marks[1]):
+                    problems.append(f"markers of {name} are drawn on {description}")
+    return problems
+
+
+def _unlabelled_axes(fig, texts):
+    """Panels whose x or y axis shows tick labels but has no label (on it or on an axis it
+    shares)."""
+    drawn = set(map(id, texts))
+    problems = []
+    for k, ax in enumerate(fig.axes):
+        if not ax.get_visible() or not ax.axison or ax.get_label() == "<colorbar>":
+            continue
+        for letter, axis, shared in (("x", ax.xaxis, ax.get_shared_x_axes()),
+                                     ("y", ax.yaxis, ax.get_shared_y_axes())):
+            ticks = [t for t in axis.get_ticklabels(which="both") if id(t) in drawn]
+            labelled = any(getattr(other, f"get_{letter}label")()
+                           for other in shared.get_siblings(ax))
+            if ticks and not labelled:
+                title = ax.get_title(loc="left") or ax.get_title() or f"panel {k + 1}"
+                problems.append(f"the {letter} axis of {title!r} has no label")
+    return problems
+
+
+def _plain_tex(text):
+    """The TeX of ``text`` that matplotlib shows as typed (outside $...$), or ''."""
+    raw = text.get_text()
+    if text.get_usetex():
+        return ""
+    unescaped = re.sub(r"\\\$", "", raw)
+    if unescaped.count("$") % 2:
+        return "a lone $"
+    plain = _MATH_SEGMENT.sub(" ", raw)
+    found = _TEX_IN_PLAIN_TEXT.search(plain)
+    return found.group(0) if found else ""
+
+
+def figure_problems(fig):
+    """What ``fig`` breaks of the book's figure rules, each as a sentence naming the offending
+    text: a text (tick, label, legend, annotation, title) smaller than ``MIN_TEXT_PX`` as the
+    book shows it (``displayed_scale``); a line, its markers, a line or contour collection or a
+    filled band drawn across a text or a legend inside the axes; a panel axis with tick labels but
+    no label; plain text that looks like TeX (``u_n``, ``L^2``, ``\\omega`` or a lone ``$``
+    outside mathtext's ``$...$``); a figure drawn below ``DPI``. Returns a list (empty when
+    ``fig`` passes)."""
+    renderer, texts = _drawn_texts(fig)
+    scale = displayed_scale(fig, renderer)
+    problems = []
+    if fig.dpi < DPI:
+        problems.append(f"the figure is drawn at {fig.dpi:g} dpi, below {DPI}")
+    for text in texts:
+        size = text.get_fontsize() * scale
+        if size < MIN_TEXT_PX - 1e-9:
+            problems.append(f"the text {_describe(text)} shows at {size:.1f} px "
+                            f"({text.get_fontsize():.3g} pt), below {MIN_TEXT_PX:g} px")
+        tex = _plain_tex(text)
+        if tex:
+            problems.append(f"the text {_describe(text)} shows TeX as typed ({tex!r}): "
+                            f"typeset it with mathtext ($...$) or write it in Unicode")
+    problems += _overlaps(fig, texts, renderer)
+    problems += _unlabelled_axes(fig, texts)
+    return problems
+
+
+def check_figure(fig, name=None):
+    """Raise a ValueError listing ``figure_problems(fig)``, naming the figure by ``name`` (e.g.
+    its glue name) or by its title and axis labels; return ``fig`` if it passes."""
+    problems = figure_problems(fig)
+    if problems:
+        raise ValueError(f"figure {name or _figure_name(fig)} breaks the book's figure rules "
+                         f"(appendage.figures.figure_problems):\n  " + "\n  ".join(problems))
+    return fig
+
+
+def _figure_name(fig):
+    words = [fig.get_suptitle()] + [ax.get_title(loc="left") or ax.get_ylabel()
+                                    for ax in fig.axes[:2]]
+    return repr(" / ".join(w for w in words if w)[:80] or "without titles or labels")
+
+
+def glue_figure(name, fig):
+    """Check ``fig`` (``check_figure``), glue it under ``name`` for a ``{glue:figure}`` and close
+    it in pyplot: a page's ``glue(name, fig, display=False)`` and ``plt.close(fig)`` in one."""
+    from myst_nb import glue
+
+    check_figure(fig, repr(name))
+    glue(name, fig, display=False)
+    plt.close(fig)
+
+
+def install_figure_check(shell=None):
+    """Make IPython check every matplotlib Figure it formats for display (``check_figure``):
+    what a notebook shows or glues, by ``display``, ``glue`` or as a cell's value, fails its
+    cell with the ValueError, during the book's execution and under nbval alike. Importing
+    ``appendage.figures`` in an IPython kernel installs it, so that no page has to ask.
+    (A pyplot figure a cell leaves open is shown by the inline backend after the cell, where
+    the error is reported but does not fail the cell.) Returns True if installed."""
+    if shell is None:
+        ipython = sys.modules.get("IPython")
+        shell = ipython.get_ipython() if ipython is not None else None
+    if shell is None or not hasattr(shell, "display_formatter"):
+        return False
+    formatter = shell.display_formatter
+    if getattr(formatter.format, "checks_figures", False):
+        return True
+    unchecked = formatter.format
+
+    @functools.wraps(unchecked)
+    def format(obj, *args, **kwargs):
+        if isinstance(obj, Figure):
+            check_figure(obj)
+        return unchecked(obj, *args, **kwargs)
+
+    format.checks_figures = True
+    formatter.format = format
+    return True
 
 
 def _figure(width, height, **kwargs):
@@ -239,9 +518,9 @@ def zoom_figure(comparison, windows, markers=60):
             ax.plot(s.t[keep], s.deflection[keep], label=_label("bessel", comparison),
                     **_SOLUTION_STYLE["bessel"])
         ax.set_xlim(start, stop)
+        ax.set_xlabel("time t (s)")
         ax.set_ylabel(_ylabel(comparison.case))
         ax.set_title(f"({'abcdef'[k]}) {start:g} s to {stop:g} s", loc="left")
-    axes[-1].set_xlabel("time t (s)")
     _legend(fig, 2, *axes[0].get_legend_handles_labels())
     return fig
 
@@ -422,8 +701,12 @@ def validity_figure(marked, offsets=None, nu_max=12.0, z_range=(0.1, 1e5)):
                 colors=["white", "0.93", "0.84", "0.72"])
     lines = ax.contour(z_grid, nu_grid, epsilon, levels=levels, colors="0.35", linewidths=0.8,
                        linestyles=[(0, (1, 1.5)), (0, (4, 2)), "-"])
-    label_at = nu_max - 1.5
-    ax.clabel(lines, fmt={lv: f"ε = {100 * lv:g} %" for lv in levels}, fontsize="small",
+    orders = [mode.nu + offsets.get(label, 0.0) for label, modes in marked.items()
+              for mode in modes]
+    # the contour labels (about 1.5 orders tall) go at the highest order clear of the segments
+    label_at = next((nu for nu in np.arange(nu_max - 0.8, 0.9, -0.1)
+                     if all(abs(nu - y) >= 1.5 for y in orders)), nu_max - 0.8)
+    ax.clabel(lines, fmt={lv: f"ε = {100 * lv:g} %" for lv in levels}, fontsize=9,
               manual=[(threshold_argument(label_at, lv), label_at) for lv in levels])
     for (label, modes), (color, style), marker in zip(marked.items(), CYCLE, "os^D",
                                                       strict=False):
@@ -511,3 +794,6 @@ def moment(time, schedule=None, digits=0):
         return "never"
     text = f"{time:.{digits}f} s"
     return text if schedule is None else f"{text} (L = {float(schedule.length(time)):.0f} m)"
+
+
+install_figure_check()   # in an IPython kernel (a page, nbval): every figure shown is checked
