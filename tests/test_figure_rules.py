@@ -9,11 +9,11 @@ import pytest
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
-from appendage import figures  # noqa: E402
-from appendage.figures import (  # noqa: E402
+from appendage import figures
+from appendage.figures import (
     DISPLAY_WIDTH,
     MIN_TEXT_PX,
     STYLE,

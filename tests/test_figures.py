@@ -15,6 +15,7 @@ from appendage.figures import (
     below,
     dense_bins,
     differences_figure,
+    figure_problems,
     moment,
     paper_figure,
     percent,
@@ -244,3 +245,90 @@ def test_case_figure_needs_no_closing(square_comparison):
     before = plt.get_fignums()
     fig = case_figure(square_comparison)
     assert plt.get_fignums() == before and len(fig.axes) >= 2
+
+
+
+FAST_CASE = {"beam": {"EI": 5e4, "m": 0.5},
+             "deployment": {"law": "uniform", "L0": 0.5, "L_end": 3.0, "duration": 20.0},
+             "initial": {"deflection": 0.01}}
+"""A fast case (issue 15): mode 1 starts at 707.8 Hz and makes about 4000 periods in 20 s."""
+
+
+@pytest.fixture(scope="module")
+def fast_figure(tmp_path_factory):
+    """The figure ``python -m appendage simulate`` writes for FAST_CASE, as report.write draws
+    it (its save_figure replaced by one that keeps the figure), and the files it wrote."""
+    from appendage import figures
+    from appendage.casefile import case_from_mapping
+    from appendage.report import simulate, write
+
+    case, _ = case_from_mapping(FAST_CASE)
+    kept = []
+    save = figures.save_figure
+    figures.save_figure = lambda fig, stem, formats: kept.append(fig) or []
+    try:
+        write(simulate(case, points=2001), tmp_path_factory.mktemp("fast"), "fast", ("png",))
+    finally:
+        figures.save_figure = save
+    (fig,) = kept
+    return fig
+
+
+def _panel(fig, title):
+    return next(ax for ax in fig.axes if ax.get_title(loc="left").startswith(title))
+
+
+def test_the_fast_case_figure_names_the_case_and_zooms_into_its_first_and_last_periods(
+        fast_figure):
+    """Reference: mode 1 of the clamped beam, ω = λ₁² √(EI / (m L⁴)) with λ₁ = 1.8751040687
+    (Eq. 6c): 707.83 Hz at L = 0.5 m and 19.662 Hz at L = 3 m; the zooms span 3 periods."""
+    fig = fast_figure
+    assert "EI = 50000 N m²" in fig.get_suptitle() and "0.5 m to 3 m in 20 s" in \
+        fig.get_suptitle().replace("\n", " ")
+    titles = [ax.get_title(loc="left") for ax in fig.axes]
+    assert titles == ["(a) deflection", "(b) first periods", "(c) last periods",
+                      "(d) differences"]
+    hertz = [1.8751040687**2 * np.sqrt(5e4 / (0.5 * L**4)) / (2 * np.pi) for L in (0.5, 3.0)]
+    assert _panel(fig, "(b)").get_xlim() == pytest.approx((0.0, 3 / hertz[0]), rel=1e-6)
+    assert _panel(fig, "(c)").get_xlim() == pytest.approx((20.0 - 3 / hertz[1], 20.0),
+                                                           rel=1e-6)
+    assert figure_problems(fig) == []
+    _texts_inside(fig)
+
+
+def test_the_fast_case_figure_has_no_empty_panel_and_no_aliased_markers(fast_figure):
+    """Every panel draws data (the differences below 0.01 % too: the axis reaches below them);
+    the Bessel markers fall 8 to 16 a period of the zoomed oscillation and are left out of the
+    whole run's panel, whose 301 sampled times give 0.1 a period."""
+    fig = fast_figure
+    for ax in fig.axes:
+        data = [line for line in ax.get_lines() if not line.get_label().startswith("_")]
+        low, high = ax.get_xlim()
+        bottom, top = ax.get_ylim()
+        shown = [np.count_nonzero((np.asarray(line.get_xdata()) >= low)
+                                  & (np.asarray(line.get_ydata(), float) >= bottom)
+                                  & (np.asarray(line.get_ydata(), float) <= top))
+                 for line in data]
+        assert max(shown, default=0) >= 2, f"{ax.get_title(loc='left')} draws no data"
+    whole = _panel(fig, "(a)")
+    assert not [line for line in whole.get_lines() if "Bessel" in line.get_label()]
+    for title in ("(b)", "(c)"):
+        (bessel,) = [line for line in _panel(fig, title).get_lines()
+                     if "Bessel" in line.get_label()]
+        assert bessel.get_marker() == "o" and bessel.get_linestyle() == "None"
+        assert 8 * 3 <= len(bessel.get_xdata()) <= 16 * 3 + 1, "8 to 16 a period, 3 periods"
+    assert "Bessel" in " ".join(t.get_text() for t in whole.get_legend().get_texts())
+
+
+def test_the_shared_figures_pass_the_figure_rules(tether_comparison, square_comparison):
+    from appendage.figures import case_figure, series_figure, solution_figure, validity_figure
+    from appendage.studies.validity import mode_ranges
+
+    c = tether_comparison
+    for fig in (paper_figure(c), zoom_figure(c, [(0.0, 1000.0), (4000.0, 5000.0)]),
+                differences_figure(c), case_figure(c), case_figure(square_comparison),
+                solution_figure(c.case, c.numerical),
+                series_figure({"a": ([1, 2, 4], [1, 3, 9]), "b": ([1, 2, 4], [2, 5, 6])},
+                              "modes n", "evaluations"),
+                validity_figure({"tether": mode_ranges(ap.paper_case("tether"), samples=21)})):
+        assert figure_problems(fig) == [], fig

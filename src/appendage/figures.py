@@ -577,18 +577,26 @@ def _difference_curves(comparison, extra):
     return curves
 
 
+def _percent_tick(fraction, _=None):
+    """A fraction as a percentage for a log axis: '0.01 %', or '$10^{-6}$ %' below that."""
+    value = 100 * fraction
+    if value >= 0.01 or value <= 0:
+        return f"{value:g} %"
+    return f"$10^{{{round(float(np.log10(value)))}}}$ %"
+
+
 def _draw_differences(ax, comparison, curves, floor, levels):
     highest = floor
     for t_curve, values, label, style in curves:
         if np.nanmax(values) < floor:
-            label = f"{label}: below {100 * floor:g} % throughout"
+            label = f"{label}: below {_percent_tick(floor)} throughout"
         ax.plot(t_curve, np.where(values >= floor, values, np.nan), label=label, **style)
         highest = max(highest, float(np.nanmax(values)))
     for level in levels:
         ax.axhline(level, color="0.55", linewidth=0.8, linestyle=(0, (2, 2)))
     ax.set_yscale("log")
     ax.set_ylim(floor, max(3 * highest, 2 * max(levels)))
-    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{100 * v:g} %"))
+    ax.yaxis.set_major_formatter(FuncFormatter(_percent_tick))
     ax.set_xlim(comparison.t_sampled[0], comparison.t_sampled[-1])
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("running max of |Δu|, % of peak |u|")
@@ -612,34 +620,134 @@ def differences_figure(comparison, extra=(), floor=1e-4, levels=(0.01, 0.1)):
     return fig
 
 
+MARKS_PER_PERIOD = 8
+"""Fewest markers per period of the fastest mode shown with which a form is drawn as markers:
+fewer would alias (markers that sample an oscillation too coarsely trace a slower false one)."""
+
+
+def zoom_windows(case, periods=3):
+    """The windows (start, stop) of ``case``'s first and last ``periods`` periods of its slowest
+    started mode (frozen frequency, ``envelopes.modal_frequency``), and the number of times to
+    solve on in each for at least 32 per period of its fastest started mode (401 to 8001)."""
+    from .envelopes import modal_frequency
+
+    omega = modal_frequency(case, np.array([0.0, case.t_end]))[case.started]
+    windows = []
+    for k, (start, stop) in enumerate(((0.0, None), (None, case.t_end))):
+        span = min(periods * 2 * np.pi / omega[:, k].min(), case.t_end / 2)
+        count = int(np.clip(np.ceil(32 * span * omega[:, k].max() / (2 * np.pi)) + 1, 401, 8001))
+        windows.append(((start, span) if k == 0 else (stop - span, stop), count))
+    return windows
+
+
+def _periods(case, t):
+    """The shortest period (s) of a started mode of ``case`` at each time ``t``."""
+    from .envelopes import modal_frequency
+
+    return 2 * np.pi / modal_frequency(case, t)[case.started].max(axis=0)
+
+
+def _bessel_marks(ax, t, u, period, label, most):
+    """The exact uncoupled form (``t``, ``u``) as open markers, every k-th time so that they
+    fall 8 to 16 a ``period`` (the shortest of the times shown), or as a dotted line where that
+    needs more than ``most`` markers; nothing where ``t`` is too coarse for ``MARKS_PER_PERIOD``
+    a period (returns False then)."""
+    step = float(np.median(np.diff(t))) if len(t) > 1 else np.inf
+    available = period / step
+    if available < MARKS_PER_PERIOD:
+        return False
+    stride = max(1, int(available // MARKS_PER_PERIOD))
+    if len(t) / stride > most:
+        style = dict(_SOLUTION_STYLE["bessel"], linestyle=(0, (1, 1.5)), marker="none",
+                     linewidth=1.2)
+        ax.plot(t, u, label=label, **style)
+    else:
+        ax.plot(t[::stride], u[::stride], label=label, **_SOLUTION_STYLE["bessel"])
+    return True
+
+
+def _draw_zoom(ax, case, solutions, window, labels, most=80):
+    """Panel of the time ``window``: ``solutions`` {kind: Solution} numerical solid, asymptotic
+    dashed and Bessel (if present) as markers that cannot alias (``_bessel_marks``)."""
+    start, stop = window
+    for kind in ("numerical", "asymptotic"):
+        s = solutions[kind]
+        keep = (s.t >= start) & (s.t <= stop)
+        ax.plot(s.t[keep], s.deflection[keep], label=labels[kind], **_SOLUTION_STYLE[kind])
+    bessel = solutions.get("bessel")
+    if bessel is not None:
+        keep = (bessel.t >= start) & (bessel.t <= stop)
+        _bessel_marks(ax, bessel.t[keep], bessel.deflection[keep],
+                      float(_periods(case, bessel.t[keep]).min()), labels["bessel"], most)
+    ax.set_xlim(start, stop)
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel(_ylabel(case))
+
+
+def _auto_floor(curves, floor):
+    """``floor``, or if None, a decade below the smallest curve's largest value (at most 1e-4)."""
+    if floor is not None:
+        return floor
+    peaks = [float(np.nanmax(values)) for _, values, _, _ in curves if np.nanmax(values) > 0]
+    return min(1e-4, 10.0 ** (np.floor(np.log10(min(peaks))) - 1)) if peaks else 1e-4
+
+
 @_book_style
-def case_figure(comparison, floor=1e-4, levels=(0.01, 0.1), bins=600, markers=150):
+def case_figure(comparison, zoom=None, title=None, floor=None, levels=(0.01, 0.1), bins=600,
+                markers=150):
     """Any case at a glance (the command line's figure): (a) the deflection over the whole run,
     numerical solid (its envelope where too dense to draw), the asymptotic form dashed and the
-    exact uncoupled (Bessel) form as open markers at (at most ``markers`` of) its times, where the
-    case has one; (b) the differences of ``differences_figure``. Returns the matplotlib Figure,
-    outside pyplot (nothing needs to close it)."""
+    exact uncoupled (Bessel) form as open markers at (at most ``markers`` of) the sampled times
+    where they resolve its fastest started mode (``MARKS_PER_PERIOD``; else only in the zooms);
+    with ``zoom`` = (windows, solutions), windows (start, stop) such as ``zoom_windows`` gives and
+    ``solutions`` {"numerical", "asymptotic", "bessel" (None for the square-linear case)}:
+    Solutions on times that resolve them, one panel per window, as the case pages' zooms; then
+    the differences of ``differences_figure``, on a log axis from ``floor`` (default: a decade
+    below the smallest difference's largest value, at most 1e-4). ``title``: the figure's title
+    (the command line names the case). Returns the matplotlib Figure, outside pyplot (nothing
+    needs to close it)."""
     curves = _difference_curves(comparison, ())
-    fig, (top, bottom) = _unmanaged_figure(7.0, 6.4 + 0.2 * len(curves), nrows=2,
-                                 gridspec_kw={"height_ratios": [1.2, 1.0]})
+    windows = list(zoom[0]) if zoom else []
+    layout = [["a"] * max(1, len(windows))] + ([[f"z{k}" for k in range(len(windows))]]
+                                                if windows else []) + [["d"] * max(1, len(windows))]
+    heights = [1.3] + ([0.9] if windows else []) + [1.0]
+    fig = Figure(figsize=(7.0, 6.6 + 2.6 * bool(windows) + 0.2 * len(curves)),
+                 layout="constrained", dpi=DPI)
+    FigureCanvasAgg(fig)
+    axes = fig.subplot_mosaic(layout, height_ratios=heights)
+    top, bottom = axes["a"], axes["d"]
+    labels = {kind: _label(kind, comparison) for kind in ("numerical", "asymptotic", "bessel")}
     for kind, band in (("numerical", True), ("asymptotic", False)):
         solution = getattr(comparison, kind)
-        _draw(top, solution.t, solution.deflection, _SOLUTION_STYLE[kind],
-              _label(kind, comparison), bins, band)
+        _draw(top, solution.t, solution.deflection, _SOLUTION_STYLE[kind], labels[kind], bins,
+              band)
+    case = comparison.case
     if not _bessel_is_asymptotic(comparison):
         s = comparison.bessel
         keep = np.flatnonzero(np.isin(s.t, comparison.t_sampled))
         keep = keep[:: max(1, int(np.ceil(len(keep) / markers)))]
-        top.plot(s.t[keep], s.deflection[keep], label=_label("bessel", comparison),
-                 **_SOLUTION_STYLE["bessel"])
+        _bessel_marks(top, s.t[keep], s.deflection[keep], float(_periods(case, s.t).min()),
+                      labels["bessel"], markers)
     top.set_xlim(comparison.t[0], comparison.t[-1])
     top.set_xlabel("time t (s)")
-    top.set_ylabel(_ylabel(comparison.case))
+    top.set_ylabel(_ylabel(case))
     top.set_title("(a) deflection", loc="left")
-    top.legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=2)
+    for k, window in enumerate(windows):
+        ax = axes[f"z{k}"]
+        _draw_zoom(ax, case, zoom[1], window, labels)
+        ax.set_title(f"({'bc'[k]}) {'first' if k == 0 else 'last'} periods", loc="left")
+    handles = dict(zip(*reversed(top.get_legend_handles_labels()), strict=True))
+    for k in range(len(windows)):
+        for handle, label in zip(*axes[f"z{k}"].get_legend_handles_labels(), strict=True):
+            handles.setdefault(label, handle)
+    top.legend(list(handles.values()), list(handles), loc="upper left",
+               bbox_to_anchor=(0.0, -0.22), ncol=1)
+    floor = _auto_floor(curves, floor)
     _draw_differences(bottom, comparison, curves, floor, levels)
-    bottom.set_title("(b) differences", loc="left", pad=28)
+    bottom.set_title(f"({'bd'[bool(windows)]}) differences", loc="left", pad=28)
     bottom.legend(loc="upper left", bbox_to_anchor=(0.0, -0.22), ncol=1)
+    if title:
+        fig.suptitle(title)
     return fig
 
 

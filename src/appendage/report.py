@@ -247,18 +247,31 @@ def _validity(report, nu, z):
 
 def write(report, out, stem, formats=("png", "svg", "pdf")):
     """Write ``report`` to the directory ``out``: ``stem``.csv, the figure (``stem``.png, .svg,
-    .pdf) and ``stem``-summary.txt. Everything is computed before the first file is written.
-    Returns the paths written."""
+    .pdf) and ``stem``-summary.txt. The figure (``figures.case_figure``, titled with the case)
+    zooms into the first and last periods (``figures.zoom_windows``), solved there again on times
+    that resolve the fastest started mode. Everything is computed before the first file is
+    written. Returns the paths written."""
     import matplotlib.pyplot as plt
 
-    from .figures import case_figure, save_figure, solution_figure
+    from .figures import case_figure, save_figure, solution_figure, zoom_windows
 
     out = Path(out)
     text, (header, values) = summary(report), table(report)
+    case, form = report.case, report.closed_form
+    title = "\n".join(textwrap.wrap(describe(case), 72))
     if report.comparison is None:
-        fig = solution_figure(report.case, report.numerical)
+        fig = solution_figure(case, report.numerical)
+        fig.suptitle(title)
     else:
-        fig = case_figure(report.comparison)
+        windows = zoom_windows(case)
+        t = np.unique(np.concatenate([np.linspace(*window, count) for window, count in windows]))
+        with warnings.catch_warnings():   # the summary has reported them
+            warnings.simplefilter("ignore", AsymptoticValidityWarning)
+            solutions = {"numerical": integrate(case, t, method=report.method, rtol=report.rtol),
+                         "asymptotic": form.solve(t, form="asymptotic"),
+                         "bessel": form.solve(t, form="bessel") if form.bessel else None}
+        fig = case_figure(report.comparison, zoom=([w for w, _ in windows], solutions),
+                          title=title)
     csv = out / f"{stem}.csv"
     np.savetxt(csv, values, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
     paths = [csv, *save_figure(fig, out / stem, formats)]
