@@ -34,6 +34,17 @@ figures (design.md, notebook conventions). The rules the pages must follow:
      Sphinx numbers every figure while `numfig` is on, counting through the book, so the
      regenerated figures say "Fig. 3 of the paper" in their caption text and no figure carries
      a Sphinx number (`numfig: false`; refer to figures with `{ref}` or a link, not `{numref}`).
+5. **Figures show at least as wide as the figure check assumes.** ``appendage.figures``
+   checks every figure's text at ``DISPLAY_WIDTH`` (672) CSS px, the article column in a
+   1280-px window: there every image is shown that wide, or at its own pixel width if that is
+   narrower (never scaled below it, e.g. by a ``:width:`` option).
+6. **No raw TeX in the rendered text**: after MathJax has typeset a page, its text holds no
+   literal `$`, `\\(`, `\\)`, `\\[`, `\\]` or `\\'` (TeX that reached the HTML unrendered, e.g. a
+   `$` inside glued text or a table cell made by code). Code is left out, where a `$` or a
+   backslash is legitimate: code cells' inputs, code blocks and inline code (`pre`, `code`),
+   and the API page's signatures (`dt.sig`); printed outputs are read. The search results'
+   summaries too (search.html?q=... for a few terms, served over the loopback interface, as
+   the summaries are fetched).
 
 Which build is checked: `_build/html`, only if it is current, i.e. the sources digest that
 `book/_ext/build_record.py` recorded in it equals the working tree's (`book/`, `src/`,
@@ -49,12 +60,17 @@ import json
 import os
 import re
 import struct
+import threading
 from collections import defaultdict
+from functools import partial
 from html import unescape
+from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
 import pytest
+
+from appendage.figures import DISPLAY_WIDTH
 
 pytestmark = pytest.mark.browser
 
@@ -63,6 +79,8 @@ CHROMIUM = Path(os.environ.get("APPENDAGE_CHROMIUM", "/usr/bin/chromium"))   # m
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
         "--disable-component-update", "--no-first-run", "--disable-sync", "--disable-quic"]
 WIDE, NARROW = 1400, 400
+COLUMN_WINDOW = 1280   # the window at which appendage.figures.DISPLAY_WIDTH is the column
+SEARCHED = ["Bessel", "amplitude", "tension", "deflection", "frequency"]
 MIN_DPI = 200
 PAPER_NUMBERS = {"Fig.": set(range(1, 6)), "Table": {1, 2}}   # the paper's Figs. 1-5, Tables 1-2
 
@@ -133,6 +151,40 @@ DOWNLOAD = """() => {
   let printed = false;
   if (pdf) { window.print = () => { printed = true; }; pdf.click(); }
   return {source: source && source.getAttribute('href'), pdf: !!pdf, printed};
+}"""
+
+# Text a reader sees that holds raw TeX: [context, match] of each hit in the article, code left
+# out (see rule 6).
+RAW_TEX = """() => {
+  const article = document.querySelector('article') || document.body;
+  const code = 'pre:not(.cell_output pre), code, kbd, samp, script, style, mjx-container, '
+               + '.cell_input, dt.sig, textarea';
+  const tex = /\\$|\\\\[()\\[\\]']/g;
+  const hits = [];
+  const walker = document.createTreeWalker(article, NodeFilter.SHOW_TEXT);
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    if (!node.parentElement || node.parentElement.closest(code)) continue;
+    const text = node.textContent;
+    for (const m of text.matchAll(tex)) {
+      const context = text.slice(Math.max(0, m.index - 40), m.index + 40);
+      hits.push([context.replace(/\\s+/g, ' ').trim(), m[0]]);
+    }
+  }
+  return hits;
+}"""
+
+# The displayed and natural widths of the article's images.
+IMAGE_WIDTHS = """() => [...(document.querySelector('article') || document.body)
+  .querySelectorAll('img')].map(i => ({src: i.getAttribute('src'), natural: i.naturalWidth,
+                                        width: i.getBoundingClientRect().width}))"""
+
+# The search page's results: done when the search has finished and every result's summary has
+# loaded (or none will).
+SEARCH_DONE = """() => {
+  const status = document.querySelector('#search-results > p, .search-summary');
+  const items = [...document.querySelectorAll('ul.search > li')];
+  return !!status && /found|did not match/i.test(status.textContent)
+         && items.every(i => i.querySelector('p.context'));
 }"""
 
 # At 400 px: images that do not shrink to the column.
@@ -212,7 +264,10 @@ def visited(html):
             status = page.evaluate(STATUS)
             status["download"] = page.evaluate(DOWNLOAD)
             status["errors"] = errors
+            status["raw_tex"] = page.evaluate(RAW_TEX)
             if status["images"]:
+                page.set_viewport_size({"width": COLUMN_WINDOW, "height": 900})
+                status["column_images"] = page.evaluate(IMAGE_WIDTHS)
                 page.set_viewport_size({"width": NARROW, "height": 900})
                 status["narrow"] = page.evaluate(NARROW_STATUS)
             # the root index.html redirects to the root page: check what the browser shows
@@ -413,3 +468,72 @@ def test_numbers_are_the_papers(visited):
     problems += [f"{kind} {number} is given {len(where)} times: {', '.join(where)}"
                  for (kind, number), where in given.items() if len(where) > 1]
     _report(problems, "colliding or duplicate numbers")
+
+
+def test_figures_show_as_wide_as_the_figure_check_assumes(visited):
+    """Rule 5: at a 1280-px window every image is shown DISPLAY_WIDTH px wide, or at its own
+    width if narrower: the premise of appendage.figures' text-size check."""
+    shown = [image for status in visited.values() for image in status.get("column_images", [])]
+    assert shown, "no page has images: the check would be vacuous"
+    problems = [f"{status['name']}: {Path(urlparse(image['src'] or '').path).name} shows "
+                f"{image['width']:.0f} px wide, under {min(DISPLAY_WIDTH, image['natural'])}"
+                for status in visited.values() for image in status.get("column_images", [])
+                if image["width"] < min(DISPLAY_WIDTH, image["natural"]) - 0.5]
+    _report(problems, f"images narrower than the figure check assumes at {COLUMN_WINDOW} px")
+
+
+def test_no_raw_tex_in_the_rendered_text(visited):
+    """Rule 6: no $, \\(, \\), \\[, \\] or \\' in a page's text after MathJax (code left out)."""
+    problems = [f"{status['name']}: {match!r} in \u201c{context}\u201d"
+                for status in visited.values() for context, match in status["raw_tex"]]
+    _report(problems, "raw TeX in rendered text")
+
+
+@pytest.fixture(scope="module")
+def served(html):
+    """The build served on the loopback interface (the search page fetches its summaries, which
+    a file:// page may not); stopped after the module's tests."""
+    handler = partial(_QuietHandler, directory=str(html))
+    server = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}"
+    finally:
+        server.shutdown()
+        server.server_close()
+        thread.join(timeout=10)
+
+
+class _QuietHandler(SimpleHTTPRequestHandler):
+    def log_message(self, format, *args):
+        pass
+
+
+def test_no_raw_tex_in_the_search_results(served):
+    """Rule 6 for the search page: the summaries of the results for SEARCHED."""
+    if not CHROMIUM.exists():
+        _unusable(f"{CHROMIUM} is missing: `apt-get install chromium`")
+    playwright = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+    summaries, problems = {}, []
+    with playwright.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        context = browser.new_context(viewport={"width": WIDE, "height": 900})
+        # nothing but the served build may load
+        context.route("**/*", lambda route: route.continue_()
+                      if route.request.url.startswith(served) else route.abort())
+        page = context.new_page()
+        for term in SEARCHED:
+            page.goto(f"{served}/search.html?q={term}", wait_until="load")
+            page.wait_for_function(SEARCH_DONE, timeout=30_000)
+            summaries[term] = page.evaluate(
+                "() => [...document.querySelectorAll('ul.search > li')].map(i => i.innerText)")
+        browser.close()
+    assert any(summaries.values()), "no search found anything: the check would be vacuous"
+    for term, results in summaries.items():
+        for result in results:
+            for match in re.finditer(r"\$|\\[()\[\]']", result):
+                context = result[max(0, match.start() - 40):match.start() + 40]
+                problems.append(f"search {term!r}: {match.group(0)!r} in "
+                                f"\u201c{' '.join(context.split())}\u201d")
+    _report(problems, "raw TeX in the search results")

@@ -85,11 +85,12 @@ a sidebar folds away), so a text at the bound below shows at 8.1 px in a 1200-px
 ``tests/test_browser.py`` checks that every figure of the built book shows at least this wide."""
 
 MIN_TEXT_PX = 9.0
-"""Smallest size (CSS px, the font's em) of a figure's text as displayed. The book's prose is
-16 px and its smallest printed text (captions, footers) about 12 px; at 9 px the x-height of
-DejaVu Sans is 5 px, the least at which e, c, o and the digits 3, 6, 8, 9 stay distinct on a
-96-dpi screen, and a figure's ticks and legend are read as closely as its prose. It is the bound
-the book's figure rules (issue 15) set."""
+"""Smallest size (CSS px, the font's em) of a figure's text as the book shows it. A CSS pixel is
+1/96 in, so 9 px are 6.75 pt: about the smallest lettering journals accept in a figure at its
+final size (6 to 7 pt), for a reader who reads the figure as closely as the prose around it
+(16 px; the book's smallest text, code outputs and navigation, is 14 px, measured in Chromium).
+At 9 px, DejaVu Sans's lower-case letters are 5 px tall (x-height 0.55 em). It is the bound of
+the book's figure rules (issue 15)."""
 
 _TEX_IN_PLAIN_TEXT = re.compile(r"[A-Za-z0-9)\]}][_^][A-Za-z0-9{(\-]|\\[A-Za-z]+")
 _MATH_SEGMENT = re.compile(r"(?<!\\)\$.*?(?<!\\)\$")
@@ -208,6 +209,20 @@ def _text_boxes(fig, texts, renderer):
     return boxes
 
 
+def _artist_name(artist):
+    """'the curve LABEL', or for an unlabelled line where it runs (an axhline, an axvline)."""
+    label = artist.get_label()
+    if label and not label.startswith("_"):
+        return f"the curve {label!r}"
+    if hasattr(artist, "get_data"):
+        x, y = (np.asarray(v, float) for v in artist.get_data())
+        if len(x) > 1 and np.ptp(x) == 0:
+            return f"an unlabelled vertical line at x = {x[0]:.4g}"
+        if len(y) > 1 and np.ptp(y) == 0:
+            return f"an unlabelled horizontal line at y = {y[0]:.4g}"
+    return f"an unlabelled {type(artist).__name__}"
+
+
 def _overlaps(fig, texts, renderer):
     problems = []
     boxes = _text_boxes(fig, texts, renderer)
@@ -215,9 +230,7 @@ def _overlaps(fig, texts, renderer):
         for artist, polylines, marks, areas in _data_paths(ax, renderer):
             clip = artist.get_clip_box() if artist.get_clip_on() else None
             own = set(map(id, getattr(artist, "labelTexts", [])))
-            label = artist.get_label()
-            name = f"the curve {label!r}" if label and not label.startswith("_") else \
-                f"a {type(artist).__name__}"
+            name = _artist_name(artist)
             for description, box, owner in boxes:
                 if id(owner) in own:
                     continue
