@@ -40,11 +40,12 @@ figures (design.md, notebook conventions). The rules the pages must follow:
    narrower (never scaled below it, e.g. by a ``:width:`` option).
 6. **No raw TeX in the rendered text**: after MathJax has typeset a page, its text holds no
    literal `$`, `\\(`, `\\)`, `\\[`, `\\]` or `\\'` (TeX that reached the HTML unrendered, e.g. a
-   `$` inside glued text or a table cell made by code). Code is left out, where a `$` or a
-   backslash is legitimate: code cells' inputs, code blocks and inline code (`pre`, `code`),
-   and the API page's signatures (`dt.sig`); printed outputs are read. The search results'
-   summaries too (search.html?q=... for a few terms, served over the loopback interface, as
-   the summaries are fetched).
+   `$` inside glued text or a table cell made by code), and no equation shows TeX as text (a
+   `\\` or `$` in the text MathJax sets, e.g. `\\'` inside `\\text{}`) or a TeX error. Code is
+   left out, where a `$` or a backslash is legitimate: code cells' inputs, code blocks and
+   inline code (`pre`, `code`), and the API page's signatures (`dt.sig`); printed outputs are
+   read. The search results' summaries too (search.html?q=... for a few terms, served on the
+   loopback interface, as the page fetches the summaries).
 
 Which build is checked: `_build/html`, only if it is current, i.e. the sources digest that
 `book/_ext/build_record.py` recorded in it equals the working tree's (`book/`, `src/`,
@@ -170,6 +171,17 @@ RAW_TEX = """() => {
       hits.push([context.replace(/\\s+/g, ' ').trim(), m[0]]);
     }
   }
+  // inside an equation: text that MathJax shows as typed (\\text{...} holding TeX) or an error
+  const items = window.MathJax && MathJax.startup && MathJax.startup.document
+                ? [...MathJax.startup.document.math] : [];
+  for (const item of items) {
+    const mml = MathJax.startup.toMML(item.root);
+    for (const m of mml.matchAll(/<mtext[^>]*>([^<]*)<\\/mtext>/g)) {
+      const t = m[1].match(/\\$|\\\\./);
+      if (t) hits.push([`equation ${item.math.trim().slice(0, 60)}: text "${m[1].trim()}"`, t[0]]);
+    }
+    if (/<merror/.test(mml)) hits.push([`equation ${item.math.trim().slice(0, 60)}`, 'error']);
+  }
   return hits;
 }"""
 
@@ -179,12 +191,13 @@ IMAGE_WIDTHS = """() => [...(document.querySelector('article') || document.body)
                                         width: i.getBoundingClientRect().width}))"""
 
 # The search page's results: done when the search has finished and every result's summary has
-# loaded (or none will).
+# loaded.
 SEARCH_DONE = """() => {
   const status = document.querySelector('#search-results > p, .search-summary');
   const items = [...document.querySelectorAll('ul.search > li')];
+  // a page's result gets a summary (p.context); an API object's, its kind (a span) instead
   return !!status && /found|did not match/i.test(status.textContent)
-         && items.every(i => i.querySelector('p.context'));
+         && items.every(i => i.querySelector(':scope > p.context, :scope > span'));
 }"""
 
 # At 400 px: images that do not shrink to the column.
@@ -256,6 +269,11 @@ def visited(html):
             page.on("console", lambda m, e=errors: m.type == "error" and e.append(m.text))
             page.on("pageerror", lambda exc, e=errors: e.append(f"page error: {exc}"))
             page.goto(path.as_uri(), wait_until="load")
+            if 'http-equiv="refresh"' in path.read_text(encoding="utf-8").lower():
+                # the root index.html redirects: wait for the page it leads to
+                uri = path.as_uri()
+                page.wait_for_url(lambda url, uri=uri: url != uri)
+                page.wait_for_load_state("load")
             page.wait_for_function(
                 "() => !document.querySelector('.math') || (window.MathJax && MathJax.startup"
                 " && MathJax.startup.promise && document.querySelector('mjx-container'))",
@@ -484,8 +502,9 @@ def test_figures_show_as_wide_as_the_figure_check_assumes(visited):
 
 def test_no_raw_tex_in_the_rendered_text(visited):
     """Rule 6: no $, \\(, \\), \\[, \\] or \\' in a page's text after MathJax (code left out)."""
-    problems = [f"{status['name']}: {match!r} in \u201c{context}\u201d"
-                for status in visited.values() for context, match in status["raw_tex"]]
+    problems = list(dict.fromkeys(f"{status['name']}: {match!r} in \u201c{context}\u201d"
+                                  for status in visited.values()
+                                  for context, match in status["raw_tex"]))
     _report(problems, "raw TeX in rendered text")
 
 

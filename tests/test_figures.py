@@ -299,7 +299,8 @@ def test_the_fast_case_figure_names_the_case_and_zooms_into_its_first_and_last_p
 def test_the_fast_case_figure_has_no_empty_panel_and_no_aliased_markers(fast_figure):
     """Every panel draws data (the differences below 0.01 % too: the axis reaches below them);
     the Bessel markers fall 8 to 16 a period of the zoomed oscillation and are left out of the
-    whole run's panel, whose 301 sampled times give 0.1 a period."""
+    whole run's panel, whose sampled times (0.2 s apart) fall less than one a period (at most
+    0.051 s, at 19.66 Hz)."""
     fig = fast_figure
     for ax in fig.axes:
         data = [line for line in ax.get_lines() if not line.get_label().startswith("_")]

@@ -661,14 +661,14 @@ def _periods(case, t):
 
 
 def _bessel_marks(ax, t, u, period, label, most):
-    """The exact uncoupled form (``t``, ``u``) as open markers, every k-th time so that they
-    fall 8 to 16 a ``period`` (the shortest of the times shown), or as a dotted line where that
-    needs more than ``most`` markers; nothing where ``t`` is too coarse for ``MARKS_PER_PERIOD``
-    a period (returns False then)."""
+    """The exact uncoupled form (``t``, ``u``, a zoom's times) as open markers, every k-th time
+    so that they fall 8 to 16 a ``period`` (the shortest of the times shown), or as a dotted line
+    where that needs more than ``most`` markers; nothing where ``t`` is too coarse for
+    ``MARKS_PER_PERIOD`` a period."""
     step = float(np.median(np.diff(t))) if len(t) > 1 else np.inf
     available = period / step
     if available < MARKS_PER_PERIOD:
-        return False
+        return
     stride = max(1, int(available // MARKS_PER_PERIOD))
     if len(t) / stride > most:
         style = dict(_SOLUTION_STYLE["bessel"], linestyle=(0, (1, 1.5)), marker="none",
@@ -676,7 +676,6 @@ def _bessel_marks(ax, t, u, period, label, most):
         ax.plot(t, u, label=label, **style)
     else:
         ax.plot(t[::stride], u[::stride], label=label, **_SOLUTION_STYLE["bessel"])
-    return True
 
 
 def _draw_zoom(ax, case, solutions, window, labels, most=80):
@@ -710,8 +709,8 @@ def case_figure(comparison, zoom=None, title=None, floor=None, levels=(0.01, 0.1
                 markers=150):
     """Any case at a glance (the command line's figure): (a) the deflection over the whole run,
     numerical solid (its envelope where too dense to draw), the asymptotic form dashed and the
-    exact uncoupled (Bessel) form as open markers at (at most ``markers`` of) the sampled times
-    where they resolve its fastest started mode (``MARKS_PER_PERIOD``; else only in the zooms);
+    exact uncoupled (Bessel) form as open markers at (at most ``markers`` of) the sampled times,
+    only where they fall ``MARKS_PER_PERIOD`` or more a period of the fastest started mode;
     with ``zoom`` = (windows, solutions), windows (start, stop) such as ``zoom_windows`` gives and
     ``solutions`` {"numerical", "asymptotic", "bessel" (None for the square-linear case)}:
     Solutions on times that resolve them, one panel per window, as the case pages' zooms; then
@@ -739,8 +738,12 @@ def case_figure(comparison, zoom=None, title=None, floor=None, levels=(0.01, 0.1
         s = comparison.bessel
         keep = np.flatnonzero(np.isin(s.t, comparison.t_sampled))
         keep = keep[:: max(1, int(np.ceil(len(keep) / markers)))]
-        _bessel_marks(top, s.t[keep], s.deflection[keep], float(_periods(case, s.t).min()),
-                      labels["bessel"], markers)
+        # markers only where they fall MARKS_PER_PERIOD or more a period of the fastest mode
+        spacing = float(np.median(np.diff(s.t[keep]))) if len(keep) > 1 else np.inf
+        keep = keep[_periods(case, s.t[keep]) >= MARKS_PER_PERIOD * spacing]
+        if len(keep):
+            top.plot(s.t[keep], s.deflection[keep], label=labels["bessel"],
+                     **_SOLUTION_STYLE["bessel"])
     top.set_xlim(comparison.t[0], comparison.t[-1])
     top.set_xlabel("time t (s)")
     top.set_ylabel(_ylabel(case))
