@@ -173,3 +173,23 @@ def test_glue_figure_checks_before_gluing(monkeypatch):
     assert glued == []
     figures.glue_figure("fig-good", _figure())
     assert glued == [("fig-good", False)]
+
+
+def test_a_page_that_glues_a_bad_figure_fails_in_a_real_kernel():
+    """What the book's execution and nbval do: a notebook run by nbclient. Importing
+    appendage.figures installs the check; gluing a figure with a TeX-looking label then fails
+    the cell, and a good figure glues."""
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    setup = ("from matplotlib.figure import Figure\nfrom myst_nb import glue\n"
+             "import appendage.figures\n"
+             "def drawn(label):\n    fig = Figure(dpi=300)\n    ax = fig.subplots()\n"
+             "    ax.plot([0, 1], [0, 1])\n    ax.set_xlabel('t (s)')\n"
+             "    ax.set_ylabel(label)\n    return fig")
+    cells = [setup, "glue('good', drawn('u (m)'), display=False)",
+             "glue('bad', drawn('u_n (m)'), display=False)"]
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+    with pytest.raises(nbclient.exceptions.CellExecutionError, match="shows TeX as typed"):
+        nbclient.NotebookClient(nb, timeout=120, kernel_name="python3").execute()
+    outputs = nb.cells[1].outputs
+    assert [o["metadata"]["scrapbook"]["name"] for o in outputs] == ["good"], "it glued"
