@@ -21,6 +21,7 @@ from appendage.figures import (
     displayed_scale,
     figure_problems,
     install_figure_check,
+    place_clear,
 )
 
 
@@ -101,6 +102,23 @@ def test_a_legend_in_an_empty_corner_passes():
     ax.set_ylim(-1.2, 4.0)           # the sine stays below 1: the upper part is empty
     ax.legend(loc="upper right")
     assert figure_problems(fig) == []
+
+
+def test_place_clear_moves_a_label_off_the_curve():
+    """Hand example: with y from -1.2 to 1.2 the sine's crest at x = π/2 is at 0.92 of the axes,
+    where a label crosses it; at 0.6 of the axes (y = 0.24) the sine near π/2 is above 0.99, so
+    the label is clear. place_clear takes the first clear position, and reports False when none
+    is."""
+    fig = _figure()
+    ax = fig.axes[0]
+    ax.set_ylim(-1.2, 1.2)
+    text = ax.annotate("mark", (np.pi / 2, 0.92), xycoords=("data", "axes fraction"),
+                       xytext=(0, 0), textcoords="offset points", ha="center", va="center",
+                       fontsize=9)
+    assert any("across the text 'mark'" in p for p in figure_problems(fig))
+    assert place_clear(text, [(np.pi / 2, 0.92), (np.pi / 2, 0.6), (np.pi / 2, 0.3)])
+    assert text.xy == (np.pi / 2, 0.6) and figure_problems(fig) == []
+    assert not place_clear(text, [(np.pi / 2, 0.92)])
 
 
 def test_markers_on_a_text_and_a_band_under_it_are_refused():

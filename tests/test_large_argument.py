@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import appendage as ap
+from appendage.figures import figure_problems
 from appendage.studies import large_argument
 
 
@@ -96,4 +97,5 @@ def test_the_figure_and_its_mark():
     assert [t.get_text() for t in ax.texts] == ["423 s", "549 s", "581 s"]
     assert ax.get_yscale() == "log" and ax.get_ylim()[0] == 0.5
     large_argument.mark_time(ax, 581.4, "$z_1$ = 1")
-    assert ax.texts[-1].get_text() == "$z_1$ = 1" and ax.texts[-1].get_rotation() == 90
+    assert ax.texts[-1].get_text() == "$z_1$ = 1"
+    assert not [p for p in figure_problems(fig) if "z_1" in p]  # no curve across the mark

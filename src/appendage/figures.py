@@ -223,27 +223,44 @@ def _artist_name(artist):
     return f"an unlabelled {type(artist).__name__}"
 
 
-def _overlaps(fig, texts, renderer):
+def _crossings(ax, box, renderer, skip=()):
+    """Sentences naming what ``ax`` draws as data across ``box`` (display coordinates), leaving
+    out the artists whose own labels ``skip`` holds (ids: a contour's labels sit on it)."""
     problems = []
-    boxes = _text_boxes(fig, texts, renderer)
-    for ax in fig.axes:
-        for artist, polylines, marks, areas in _data_paths(ax, renderer):
-            clip = artist.get_clip_box() if artist.get_clip_on() else None
-            own = set(map(id, getattr(artist, "labelTexts", [])))
-            name = _artist_name(artist)
-            for description, box, owner in boxes:
-                if id(owner) in own:
-                    continue
-                area = Bbox.intersection(box, clip) if clip is not None else box
-                if area is None or area.width <= 0 or area.height <= 0:
-                    continue
-                if any(_crosses(p, area) for p in polylines) or any(
-                        path.contains_point(((area.x0 + area.x1) / 2, (area.y0 + area.y1) / 2))
-                        for path in areas):
-                    problems.append(f"{name} is drawn across {description}")
-                elif marks is not None and _marks_in(marks[0], area, marks[1]):
-                    problems.append(f"markers of {name} are drawn on {description}")
+    for artist, polylines, marks, areas in _data_paths(ax, renderer):
+        if set(map(id, getattr(artist, "labelTexts", []))) & set(skip):
+            continue
+        clip = artist.get_clip_box() if artist.get_clip_on() else None
+        area = Bbox.intersection(box, clip) if clip is not None else box
+        if area is None or area.width <= 0 or area.height <= 0:
+            continue
+        name = _artist_name(artist)
+        if any(_crosses(p, area) for p in polylines) or any(
+                path.contains_point(((area.x0 + area.x1) / 2, (area.y0 + area.y1) / 2))
+                for path in areas):
+            problems.append(f"{name} is drawn across")
+        elif marks is not None and _marks_in(marks[0], area, marks[1]):
+            problems.append(f"markers of {name} are drawn on")
     return problems
+
+
+def _overlaps(fig, texts, renderer):
+    return [f"{crossing} {description}" for description, box, owner
+            in _text_boxes(fig, texts, renderer) for ax in fig.axes
+            for crossing in _crossings(ax, box, renderer, skip=(id(owner),))]
+
+
+def place_clear(text, positions):
+    """Move the annotation ``text`` (placed at an offset from its ``xy``: ``textcoords="offset
+    points"``) to the first of ``positions`` (values of ``xy``, in its own coordinates) where no curve, marker or band of its axes is drawn across it (the figure
+    rules' test); returns True if one was found, else leaves it at the last and returns False.
+    For a label placed after the curves, such as a marked time."""
+    renderer = _renderer(text.figure)
+    for position in positions:
+        text.xy = position
+        if not _crossings(text.axes, text.get_window_extent(renderer), renderer):
+            return True
+    return False
 
 
 def _unlabelled_axes(fig, texts):

@@ -474,7 +474,7 @@ def exponent_table(cases, fits, note=None, threshold=ADIABATIC):
     deviation, the exponent inside the window (blank where the window is the whole run; its
     ``threshold`` names the column), the largest slowness and the paper's law. ``fits``: {key:
     ``fit_modes``} for the ``cases`` {key: Case}; ``note`` follows the table (None: the one that
-    says which modes the * marks and why, as "\\* fitted on the modal amplitude $a_2$: the
+    says which modes the * marks and why, as "* fitted on the modal amplitude a₂: the
     tether's mode 2 has a node at the midpoint.", or none if no fit is marked). Returns an
     ``IPython.display.Markdown``."""
     rows, marked = [], {}

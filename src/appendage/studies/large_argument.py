@@ -16,7 +16,7 @@ from matplotlib.ticker import FuncFormatter
 from scipy.optimize import brentq
 
 from ..analytical import bessel_arguments
-from ..figures import CYCLE, DPI, STYLE, _length_ticks
+from ..figures import CYCLE, DPI, STYLE, _length_ticks, place_clear
 from .closed_forms import uncoupled_equation
 
 
@@ -82,14 +82,20 @@ def argument_crossings(case, level, samples=20_001):
     return crossings
 
 
-def mark_time(ax, time, label, height=0.5, rotation=90):
-    """Mark ``time`` (s) on the axes ``ax`` of a figure against time: a dashed grey vertical line
-    with ``label`` beside it at ``height`` (a fraction of the axes), turned by ``rotation``
-    degrees (the time a Bessel argument falls below 1, say)."""
+def mark_time(ax, time, label):
+    """Mark ``time`` (s) on the axes ``ax`` of a figure against time, once its curves and limits
+    are drawn: a dashed grey vertical line with ``label`` beside it, at the highest height (a
+    fraction of the axes) where no curve crosses the label, left of the line or else right of it
+    (``figures.place_clear``; the time a Bessel argument falls below 1, say)."""
     ax.axvline(time, color="0.5", linewidth=0.8, linestyle="--")
-    ax.annotate(label, (time, height), xycoords=("data", "axes fraction"), xytext=(-4, 0),
-                textcoords="offset points", rotation=rotation, ha="right",
-                va="center" if rotation else "baseline", fontsize=9, color="0.3")
+    heights = np.linspace(0.92, 0.08, 22)
+    for side, offset, align in ((-1, -4, "right"), (1, 4, "left")):
+        text = ax.annotate(label, (time, heights[0]), xycoords=("data", "axes fraction"),
+                           xytext=(offset, 0), textcoords="offset points", ha=align,
+                           va="center", fontsize=9, color="0.3")
+        if place_clear(text, [(time, h) for h in heights]) or side > 0:
+            return text
+        text.remove()
 
 
 def arguments_figure(case, levels=(10.0, 1.0), labels=None, ylim=None, length_ticks=None,

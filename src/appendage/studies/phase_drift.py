@@ -120,10 +120,10 @@ def phase_figure(drift, envelope=None, mark=None):
                         linewidth=1.2,
                         label=f"± {envelope:.2f}/z{chr(0x2080 + drift.mode)}" if sign > 0
                         else None)
-        if mark is not None:
-            mark_time(ax, *mark, height=0.9, rotation=0)
         ax.set_xlim(drift.t[0], drift.t[-1])
         ax.set_xlabel("time t (s)")
         ax.set_ylabel("phase offset (rad)")
         fig.legend(loc="outside lower center", ncol=2)
+        if mark is not None:
+            mark_time(ax, *mark)
     return fig
