@@ -252,9 +252,10 @@ def _overlaps(fig, texts, renderer):
 
 def place_clear(text, positions):
     """Move the annotation ``text`` (placed at an offset from its ``xy``: ``textcoords="offset
-    points"``) to the first of ``positions`` (values of ``xy``, in its own coordinates) where no curve, marker or band of its axes is drawn across it (the figure
-    rules' test); returns True if one was found, else leaves it at the last and returns False.
-    For a label placed after the curves, such as a marked time."""
+    points"``) to the first of ``positions`` (values of ``xy``, in its own coordinates) where no
+    curve, marker or band of its axes is drawn across it (the figure rules' test); returns True
+    if one was found, else leaves it at the last and returns False. For a label placed after
+    the curves, such as a marked time."""
     renderer = _renderer(text.figure)
     for position in positions:
         text.xy = position
