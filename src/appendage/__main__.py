@@ -120,17 +120,38 @@ def _simulate(args):
     print("wrote " + ", ".join(str(p) for p in paths))
 
 
+_FILE_ADVICE = {"try method='DOP853'": 'set [solve] method = "DOP853" in the case file'}
+"""Advice of the package's messages that names a keyword argument, and the same advice in the
+case file's terms (the command line's user writes a TOML file, not a call)."""
+
+
+def _one_line(error):
+    """The message of ``error`` on one line, with advice in the case file's terms."""
+    message = " ".join(str(error).split())
+    for api, file in _FILE_ADVICE.items():
+        message = message.replace(api, file)
+    return message
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """warnings.showwarning for the command line: one line on stderr, no source line."""
+    print(f"{PROG}: warning: {_one_line(message)}", file=sys.stderr)
+
+
 def main(argv=None):
     """Run the command line with ``argv`` (default sys.argv[1:]); returns the exit code."""
+    import warnings
+
     args = _parser().parse_args(argv)
     import matplotlib
 
     matplotlib.use("Agg")
     try:
-        {"figures": _figures, "simulate": _simulate}[args.command](args)
-    except (ValueError, OSError, RuntimeError) as error:
-        message = " ".join(str(error).split())
-        print(f"{PROG}: error: {message}", file=sys.stderr)
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            {"figures": _figures, "simulate": _simulate}[args.command](args)
+    except (ValueError, OSError, RuntimeError, ArithmeticError) as error:
+        print(f"{PROG}: error: {_one_line(error)}", file=sys.stderr)
         return 2
     return 0
 

@@ -14,17 +14,36 @@ value out of range, is a ``ValueError`` naming it. The file, with units::
                                 #   V (m/s), rate_constant (1/s) or c (m²/s)
 
     [initial]                   # either a deflection in metres ...
-    deflection = 0.1            # of the tip (beam) or the middle (tether) at t = 0, m
+    deflection = 0.1            # at t = 0, m: of the tip (beam) or the middle (tether), or at
+    at = 1.0                    #   y = at·L0 (a fraction of the length in (0, 1]; default 1 for
+                                #   a beam, 0.5 for a tether: mode 2 of a tether needs at = 0.25)
     velocity = 0.0              # its rate of change, m/s (default 0)
     mix = [1.0, 0.0, 0.0]       # each mode's share (default [1.0]); its length is the case's n
                                 # ... or modal coordinates: f0 = [...], fdot0 = [...]
-                                #   (m^(3/2) and m^(3/2)/s for a beam, m and m/s for a tether)
+                                #   (m^(3/2) and m^(3/2)/s for a beam, m and m/s for a tether:
+                                #   there u = Σ f_i √2 sin(iπy/L), so f0 = [0.0, 5.0] is mode 2
+                                #   with 5 m at its antinodes)
 
     [solve]                     # optional
     modes = 3                   # modes integrated (default: the case's n; at most 20)
     method = "magnus"           # or one of solve_ivp's (see integrate)
     rtol = 1e-10
     points = 20001              # output times of the CSV, evenly spaced over [0, duration]
+
+What the solvers and the paper's linear theory can stand for is checked once the case is read
+(``check_limits``), each refusal a ValueError naming the keys to change and the allowed range:
+
+- the initial slope abs(∂u/∂y) at most ``initial.MAX_SLOPE`` = 0.2, for the deflection and for the
+  vibration the velocity starts (its amplitude ḟ/ω): the linear theory keeps first order in it;
+- the slowness abs(L̇/L)/ω_1 at most ``MAX_SLOWNESS`` = 100 over the run: beyond, the length
+  changes e-fold before mode 1 turns a hundredth of a radian, there is no vibration to describe,
+  and the closed forms' Bessel functions (Y_ν(z) ~ z^(-ν)) and the Magnus integrator break down;
+- the phase Φ_n = ∫ω_n dt of the fastest mode integrated at most rtol/ε (ε = 2.2e-16): the
+  round-off of that phase, ε Φ_n, is the error floor of any double-precision solution (measured on
+  Eq. 29's exact solution: 0.3 ε Φ_n), and it must stay below the rtol asked for; and, for
+  solve_ivp's methods, which step through every period, at most ``MAX_STEPPED_PHASE`` = 1e4 rad
+  (measured for DOP853 at rtol 1e-10: 35 evaluations and 0.01 s a radian, so 1e4 rad take about
+  a minute and a half).
 """
 
 import math
@@ -36,7 +55,7 @@ import numpy as np
 
 from . import validation
 from .cases import LENGTH_RANGE, MAX_INTEGRATED_MODES, Case
-from .initial import modes_from_deflection
+from .initial import MAX_SLOPE, largest_slope, modes_from_deflection
 from .numerical import METHODS, rtol_range
 from .schedules import Exponential, SquareLinear, Uniform
 from .systems import Beam, Tether
@@ -54,6 +73,22 @@ _CONSTANT_TEXT = {"V": ("V = ", "m/s"), "rate_constant": ("rate constant ", "1/s
 
 MAX_POINTS = 1_000_001
 """Most output times accepted."""
+
+MAX_SLOWNESS = 100.0
+"""Largest abs(L̇/L)/ω_1 accepted (see the module docstring)."""
+
+MAX_STEPPED_PHASE = 1e4
+"""Largest phase (rad) of the fastest mode accepted for solve_ivp's methods."""
+
+ROUND_OFF = float(np.finfo(float).eps)
+"""ε of double precision, 2.2e-16: the relative round-off of a phase."""
+
+_STIFFNESS = {"beam": ("EI/m", "m⁴/s²", lambda s: math.log10(s.EI) - math.log10(s.m)),
+              "tether": ("ms Omega²/rho", "m/s²",
+                         lambda s: math.log10(s.ms) + 2 * math.log10(s.Omega)
+                         - math.log10(s.rho))}
+"""Each system's stiffness group G (the bare stiffness is k_i = G κ_i / L^p: κ_i = λ_i⁴ for a beam,
+3 (iπ)² for a tether), its unit, and log10 G from the system."""
 
 
 @dataclass(frozen=True)
@@ -139,27 +174,39 @@ def _schedule(data, where):
     else:
         value = table[constant]
     try:
-        return cls(L0, value), duration
+        schedule = cls(L0, value)
     except ValueError as error:
         raise ValueError(f"[deployment]: {error}") from None
+    zero = schedule.zero_time()
+    if zero <= duration:
+        raise ValueError(f"[deployment]: the length reaches zero at t = {zero:.4g} s; duration "
+                         f"must be below {zero:.4g} s, or the law's constant smaller")
+    with np.errstate(over="ignore"):
+        ends = schedule.length(np.array([0.0, duration]))
+    low, high = LENGTH_RANGE
+    if not np.all((ends >= low) & (ends <= high)):
+        raise ValueError(f"[deployment]: the length must stay in [{low:g}, {high:g}] m, but goes "
+                         f"from {ends[0]:.4g} m to {ends[1]:.4g} m in {duration:g} s")
+    return schedule, duration
 
 
 def _initial(data, system, schedule, where):
     table = _table(data, "initial", where)
-    by_deflection = {"deflection", "velocity", "mix"}
+    by_deflection = {"deflection", "at", "velocity", "mix"}
     by_modes = {"f0", "fdot0"}
-    _keys(table, "initial", ("deflection", "velocity", "mix", "f0", "fdot0"), ())
+    _keys(table, "initial", ("deflection", "at", "velocity", "mix", "f0", "fdot0"), ())
     if (set(table) & by_deflection) and (set(table) & by_modes):
-        raise ValueError("[initial]: give either deflection (with velocity, mix) or f0 and "
+        raise ValueError("[initial]: give either deflection (with at, velocity, mix) or f0 and "
                          "fdot0, not both")
     if set(table) & by_modes:
         _keys(table, "initial", ("f0", "fdot0"), ("f0", "fdot0"))
         return (validation.finite_vector("[initial] f0", table["f0"]),
                 validation.finite_vector("[initial] fdot0", table["fdot0"]))
-    _keys(table, "initial", ("deflection", "velocity", "mix"), ("deflection",))
+    _keys(table, "initial", ("deflection", "at", "velocity", "mix"), ("deflection",))
     try:
         return modes_from_deflection(system, schedule, table["deflection"],
-                                     table.get("velocity", 0.0), table.get("mix", (1.0,)))
+                                     table.get("velocity", 0.0), table.get("mix", (1.0,)),
+                                     at=table.get("at"))
     except ValueError as error:
         raise ValueError(f"[initial]: {error}") from None
 
@@ -204,7 +251,107 @@ def case_from_mapping(data, where="case"):
         f0, fdot0 = case.initial_state(modes)
     except ValueError as error:
         raise ValueError(f"{where}: {error}") from None
-    return Case(system, schedule, f0, fdot0, duration), settings
+    case = Case(system, schedule, f0, fdot0, duration)
+    check_limits(case, settings)
+    return case, settings
+
+
+def clock(schedule, t_end, q):
+    """∫ L^(-q) dt over [0, ``t_end``] (s/m^q) for the length law ``schedule`` and a power q > 0
+    (q = p/2: 2 for a beam, 1/2 for a tether, whose ω_i = √k_i L^(-q)), in closed form: uniform
+    L = L0 + Vt, [L^(1-q)]/((1-q)V); exponential, [L^(-q)]/(-q b); square-linear, dt = 2L dL/c,
+    2[L^(2-q)]/((2-q)c), or 2 ln(L1/L0)/c at q = 2 (brackets: the end minus the start)."""
+    L0, L1 = schedule.L0, float(schedule.length(t_end))
+    with np.errstate(over="ignore"):
+        if schedule.law == "uniform":
+            if q == 1:
+                return math.log(L1 / L0) / schedule.V
+            return (L1 ** (1 - q) - L0 ** (1 - q)) / ((1 - q) * schedule.V)
+        if schedule.law == "exponential":
+            return (L0**-q - L1**-q) / (q * schedule.rate_constant)
+        if q == 2:
+            return 2 * math.log(L1 / L0) / schedule.c
+        return 2 * (L1 ** (2 - q) - L0 ** (2 - q)) / ((2 - q) * schedule.c)
+
+
+def _power(lg):
+    """The number 10**lg as text, even beyond the range of floats."""
+    if not math.isfinite(lg):
+        return "inf" if lg > 0 else "0"
+    if abs(lg) < 300:
+        return f"{10**lg:.3g}"
+    exponent = math.floor(lg)
+    return f"{10 ** (lg - exponent):.3g}e{exponent:+d}"
+
+
+def check_limits(case, settings):
+    """Raise a ValueError unless ``case``, solved with ``settings``, lies where the paper's linear
+    theory and double-precision solvers hold (the module docstring gives the three bounds and why):
+    the initial slope, the slowness abs(L̇/L)/ω_1 and the phase of the fastest mode. The bare
+    frequencies ω_i = √k_i L^(-p/2) are used (the switches shift them little where the bounds
+    bite); abs(L̇/L)/ω_1 is a power of L for each law, so its largest value is at an end of the
+    run. Returns None."""
+    system, schedule, n = case.system, case.schedule, case.n
+    L0 = schedule.L0
+    where = "[initial]"
+    slope = largest_slope(system, case.f0, L0)
+    if slope > MAX_SLOPE:
+        raise ValueError(f"{where}: the initial deflection gives the {system.kind} a slope of "
+                         f"{slope:.3g}; the paper's linear theory keeps only first order in the "
+                         f"slope, and accepts at most {MAX_SLOPE:g}: scale the deflection (or f0) "
+                         f"down by a factor of at least {slope / MAX_SLOPE:.3g}")
+    name, unit, log_group = _STIFFNESS[system.kind]
+    lg_group = log_group(system)
+    unit_system = type(system)(**{key: 1.0 for key in system.parameters})
+    kappa, p = unit_system.stiffness_law(n)
+    q = p / 2.0
+    lg_root_k = 0.5 * (lg_group + np.log10(kappa))
+    L = schedule.length(np.array([0.0, case.t_end]))
+    relative_rate = np.abs(schedule.rate(np.array([0.0, case.t_end]))) / L
+    with np.errstate(divide="ignore", over="ignore", under="ignore"):
+        omega0 = 10.0 ** (lg_root_k - q * math.log10(L0))
+        rates = case.fdot0 + system.length_exponent * relative_rate[0] * case.f0
+        vibration = np.where(rates == 0, 0.0, rates / omega0)
+    slope = largest_slope(system, vibration, L0) if np.all(np.isfinite(vibration)) else np.inf
+    if slope > MAX_SLOPE:
+        raise ValueError(f"{where}: the initial velocity starts a vibration whose slope reaches "
+                         f"{slope:.3g} (its amplitude velocity/ω); the paper's linear theory "
+                         f"accepts at most {MAX_SLOPE:g}: scale the velocity (or fdot0) down by a "
+                         f"factor of at least {slope / MAX_SLOPE:.3g}")
+    prefix = f"[{system.kind}] {name} = {_power(lg_group)} {unit}"
+    first = next(iter(system.parameters))
+
+    def bound(words, lg):   # the bound on the group, and on its first parameter
+        value = _power(lg + math.log10(getattr(system, first)) - lg_group)
+        return (f"{name} must be {words} {_power(lg)} {unit} (the other parameters as given: "
+                f"{first} {words} {value} {system.parameters[first]})")
+
+    lg_slowness = np.log10(relative_rate) - lg_root_k[0] + q * np.log10(L)
+    end = int(np.argmax(lg_slowness))
+    if lg_slowness[end] > math.log10(MAX_SLOWNESS):
+        least = lg_group + 2 * (lg_slowness[end] - math.log10(MAX_SLOWNESS))
+        raise ValueError(f"{prefix} is too soft to vibrate during this deployment: "
+                         f"abs(L̇/L)/ω_1 reaches {_power(lg_slowness[end])} at L = {L[end]:.4g} m, "
+                         f"above {MAX_SLOWNESS:g} (the length changes e-fold before mode 1 turns "
+                         f"1/{MAX_SLOWNESS:g} rad): {bound('at least', least)}"
+                         f", or the deployment slower")
+    with np.errstate(divide="ignore", over="ignore"):
+        lg_phase = lg_root_k[-1] + math.log10(abs(clock(schedule, case.t_end, q)))
+    limit = settings.rtol / ROUND_OFF
+    reason = (f"its round-off, {ROUND_OFF:.2g} Φ, must stay below [solve] rtol = "
+              f"{settings.rtol:g}")
+    other = f"a larger [solve] rtol (at most {rtol_range(settings.method)[1]:g})"
+    if settings.method != "magnus" and MAX_STEPPED_PHASE < limit:
+        limit = MAX_STEPPED_PHASE
+        reason = (f"method {settings.method!r} steps through every period and accepts at most "
+                  f"Φ = {MAX_STEPPED_PHASE:g} rad")
+        other = '[solve] method = "magnus", whose cost does not grow with the frequency'
+    if lg_phase > math.log10(limit):
+        most = lg_group - 2 * (lg_phase - math.log10(limit))
+        raise ValueError(f"{prefix} is too stiff for this run: mode {n} turns through "
+                         f"Φ = {_power(lg_phase)} rad, and {reason}: "
+                         f"{bound('at most', most)}; or {other}, fewer "
+                         f"[solve] modes, or a shorter run")
 
 
 def read_case(path):

@@ -17,13 +17,15 @@ from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_
 from .casefile import MAX_POINTS, describe
 from .comparison import Comparison, compare, nearest_index
 from .envelopes import fit_exponent, modal_amplitude, modal_frequency
+from .initial import largest_slope
 from .numerical import integrate
 
 SLOW = 0.1
 """Largest slowness abs(L̇/L)/ω_i at which the summary trusts the adiabatic amplitude."""
 
-LARGE_DEFLECTION = 0.1
-"""Largest peak deflection / length at which the summary does not remind of the linear theory."""
+SMALL_SLOPE = 0.1
+"""Largest slope abs(∂u/∂y) at which the summary does not remind of the linear theory, which
+errs by terms of the order of the slope squared (1 % at 0.1; see ``appendage.initial``)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,6 +60,8 @@ def _check(case, points):
     try:
         modal_frequency(case, np.linspace(0.0, case.t_end, 201))
     except ValueError as error:
+        if not getattr(case.system, "axial_inertia", False):
+            raise
         raise ValueError(f"{error} (with axial_inertia, the deployment's acceleration L̈ must "
                          f"stay below what the stiffness or tension can carry)") from None
 
@@ -181,10 +185,16 @@ def _checks(report, omega, amplitude):
     k = int(u.argmax())
     lines = [f"peak |deflection| {u[k]:.4g} m at t = {report.t[k]:.4g} s; final deflection "
              f"{numerical.deflection[-1]:.4g} m"]
-    ratio = float((u / numerical.length).max())
-    if ratio > LARGE_DEFLECTION:
-        lines.append(f"caution: the deflection reaches {ratio:.3g} of the length; the paper's "
-                     f"linear theory assumes deflections small against it")
+    slopes = np.concatenate([largest_slope(case.system, f, L) for f, L in
+                             zip(np.array_split(numerical.f, 50, axis=1),
+                                 np.array_split(numerical.length, 50))])
+    j = int(slopes.argmax())
+    if slopes[j] > SMALL_SLOPE:
+        lines.append(f"caution: the slope of the {case.system.kind} reaches {slopes[j]:.2g} at "
+                     f"t = {report.t[j]:.4g} s (the {case.system.observed_place} deflection is "
+                     f"then {100 * u[j] / numerical.length[j]:.3g} % of the length); the paper's "
+                     f"linear theory keeps only first order in the slope, and errs there by "
+                     f"terms of the order of its square, {100 * slopes[j]**2:.2g} %")
     share = amplitude.deflection.max(axis=1)
     at_rest = np.flatnonzero(~case.started & (share > 0.01 * u.max()))
     for i in at_rest:
