@@ -185,12 +185,12 @@ def test_f0_and_fdot0_given_directly_and_solve_modes_pads_with_zeros():
     """Reference: the file's own f0, fdot0 and [solve] values; modes = 4 adds zero initial
     conditions for modes 3 and 4 (the module docstring)."""
     data = {"beam": {"EI": 500.0, "m": 0.5, "axial_inertia": True},
-            "deployment": {"law": "uniform", "L0": 2.0, "duration": 300.0, "L_end": 30.0},
-            "initial": {"f0": [0.2, -0.03], "fdot0": [0.01, 0.002]},
+            "deployment": {"law": "uniform", "L0": 2.0, "duration": 30.0, "L_end": 30.0},
+            "initial": {"f0": [0.1, -0.015], "fdot0": [0.01, 0.002]},
             "solve": {"modes": 4, "method": "DOP853", "rtol": 1e-8, "points": 11}}
     case, settings = case_from_mapping(data)
     assert case.system.axial_inertia is True
-    np.testing.assert_array_equal(case.f0, [0.2, -0.03, 0.0, 0.0])
+    np.testing.assert_array_equal(case.f0, [0.1, -0.015, 0.0, 0.0])
     np.testing.assert_array_equal(case.fdot0, [0.01, 0.002, 0.0, 0.0])
     assert (settings.method, settings.rtol, settings.points) == ("DOP853", 1e-8, 11)
 
@@ -755,19 +755,47 @@ def test_a_slack_tether_fails_before_writing_anything(tmp_path):
 
 def test_the_summary_cautions_where_its_numbers_are_rough():
     """Reference, by hand: the paper's exponential case ends with abs(L̇/L)/ω_1 = b / ω_1(149.7 m)
-    = 0.00729 / (2π · 0.0019876 Hz) = 0.584 > 0.1, where the adiabatic amplitude is rough; its
-    deflection reaches 0.33 m on the 2 m beam (more than 0.1 of the length); the CSV's 20001
-    times (0.0296 s apart) sample its 195 Hz third mode at 0.17 points a period. The worked
-    example (0.1 m on 2 m, 4.4 Hz at 0.015 s steps, abs(L̇/L)/ω_1 ≤ 0.04) has no caution."""
+    = 0.00729 / (2π · 0.0019876 Hz) = 0.584 > 0.1, where the adiabatic amplitude is rough; it
+    starts at 0.2503 m on the 2 m beam (12.5 % of the length), with a slope of 0.16 by finite
+    differences of u(y, 0), and its modes add to steeper slopes later; the CSV's 20001 times
+    (0.0296 s apart) sample its 195 Hz third mode at 0.17 points a period, and resolving it
+    (10 a period) would take 592 s · 195.5 Hz · 10 = 1.16e6 > 1000001 points. The worked example
+    (0.1 m on 2 m, slope 0.069, 4.4 Hz at 0.015 s steps, abs(L̇/L)/ω_1 ≤ 0.04) has no caution."""
     import appendage as ap
 
-    text = _flat(summary(simulate(ap.paper_case("exponential"))))
+    case = ap.paper_case("exponential")
+    text = _flat(summary(simulate(case)))
     slowness = 7.29e-3 / (2 * math.pi * 0.0019876)
     assert f"abs(L̇/L)/ω of mode 1 reaches {slowness:.3g}" in text
-    assert "caution: the deflection reaches" in text
-    assert re.search(r"fastest mode that moves \(195.5 Hz\) at 0.17\d points a period", text)
+    caution = re.search(r"caution: the slope of the beam reaches ([0-9.]+) at t = ([0-9.e-]+) s "
+                        r"\(the tip deflection is then ([0-9.]+) % of the length\); the paper's "
+                        r"linear theory keeps only first order in the slope, and errs there by "
+                        r"terms of the order of its square, ([0-9.]+) %", text)
+    assert caution, text
+    y = np.linspace(0.0, 2.0, 20001)
+    initial_slope = np.abs(np.gradient(case.system.displacement(case.f0, 2.0, y / 2.0), y)).max()
+    assert initial_slope == pytest.approx(0.1605, abs=1e-3)
+    slope = float(caution.group(1))
+    assert slope >= round(initial_slope, 2)
+    assert float(caution.group(4)) == pytest.approx(100 * slope**2, rel=0.1)
+    assert 0.0 < float(caution.group(3)) < 100.0
+    assert re.search(r"fastest mode that moves \(195.5 Hz\) at 0.17\d points a period; even the "
+                     r"most points accepted, 1000001, cannot resolve it", text)
     worked, _ = case_from_mapping(WORKED)
     assert "caution" not in summary(simulate(worked))
+
+
+def test_the_csv_caution_names_the_points_that_resolve_it():
+    """Reference, by hand: the worked example on 101 points (3 s apart) samples its 4.42 Hz mode
+    1 at 2π/(ω_1 · 3 s) = 0.0754 points a period; 10 a period need 100 · 10/0.0754 + 1 = 13263
+    points (the nearest integer above)."""
+    case, _ = case_from_mapping(WORKED)
+    text = _flat(summary(simulate(case, points=101)))
+    omega = (CANTILEVER_ROOTS[0] ** 2) * math.sqrt(500.0 / 0.5) / 2.0**2
+    per_period = 2 * math.pi / (omega * 3.0)
+    needed = math.ceil(100 * 10 / per_period) + 1
+    assert f"at {per_period:.3g} points a period; raise [solve] points to at least {needed} in " \
+           f"the case file" in text
 
 
 def test_modes_excited_by_the_coupling_are_named():

@@ -120,17 +120,12 @@ def _simulate(args):
     print("wrote " + ", ".join(str(p) for p in paths))
 
 
-_FILE_ADVICE = {"try method='DOP853'": 'set [solve] method = "DOP853" in the case file'}
-"""Advice of the package's messages that names a keyword argument, and the same advice in the
-case file's terms (the command line's user writes a TOML file, not a call)."""
-
-
 def _one_line(error):
-    """The message of ``error`` on one line, with advice in the case file's terms."""
-    message = " ".join(str(error).split())
-    for api, file in _FILE_ADVICE.items():
-        message = message.replace(api, file)
-    return message
+    """The message of ``error`` on one line, with advice in the case file's terms
+    (``report.FILE_ADVICE``)."""
+    from .report import in_file_terms
+
+    return in_file_terms(" ".join(str(error).split()))
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None):

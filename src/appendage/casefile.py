@@ -341,7 +341,7 @@ def check_limits(case, settings):
     reason = (f"its round-off, {ROUND_OFF:.2g} Φ, must stay below [solve] rtol = "
               f"{settings.rtol:g}")
     other = f"a larger [solve] rtol (at most {rtol_range(settings.method)[1]:g})"
-    if settings.method != "magnus" and MAX_STEPPED_PHASE < limit:
+    if settings.method != "magnus" and limit > MAX_STEPPED_PHASE:
         limit = MAX_STEPPED_PHASE
         reason = (f"method {settings.method!r} steps through every period and accepts at most "
                   f"Φ = {MAX_STEPPED_PHASE:g} rad")

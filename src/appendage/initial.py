@@ -27,7 +27,6 @@ from .cases import MAX_INTEGRATED_MODES
 from .schedules import Schedule
 from .systems import System
 
-
 MAX_SLOPE = 0.2
 """Largest slope abs(∂u/∂y) of an initial state that the linear theory can stand for: there its
 curvature errs by 1 - (1 + 0.2²)^(-3/2) = 5.7 % (beam) and its tension's transverse part by 2 %

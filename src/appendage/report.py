@@ -4,6 +4,7 @@ exact Bessel and the asymptotic forms where the case has them, and a short text 
 and whether the asymptotic form holds there). ``python -m appendage simulate`` writes it out as
 CSV, a figure and the summary."""
 
+import math
 import textwrap
 import warnings
 from dataclasses import dataclass, field
@@ -140,8 +141,23 @@ def summary(report):
     lines += _growth(report, amplitude)
     lines += _checks(report, omega, amplitude)
     lines.append("")
-    lines += _validity(report, nu, z)
+    lines += [in_file_terms(line) for line in _validity(report, nu, z)]
     return "\n".join(_wrap(line) for line in lines) + "\n"
+
+
+FILE_ADVICE = {"; use integrate": "",
+               " Use form='bessel'.": " The CSV's bessel_m column holds the exact form.",
+               "try method='DOP853'": 'set [solve] method = "DOP853" in the case file'}
+"""Advice in the package's messages that names a call or a keyword argument, and the same advice
+in the terms of the summary's reader, who has the case file and the CSV (the summary already
+holds the numerical solution that "use integrate" points to)."""
+
+
+def in_file_terms(text):
+    """``text`` with each advice of ``FILE_ADVICE`` in the case file's terms."""
+    for api, file in FILE_ADVICE.items():
+        text = text.replace(api, file)
+    return text
 
 
 def _wrap(line, width=90):
@@ -187,7 +203,7 @@ def _checks(report, omega, amplitude):
              f"{numerical.deflection[-1]:.4g} m"]
     slopes = np.concatenate([largest_slope(case.system, f, L) for f, L in
                              zip(np.array_split(numerical.f, 50, axis=1),
-                                 np.array_split(numerical.length, 50))])
+                                 np.array_split(numerical.length, 50), strict=True)])
     j = int(slopes.argmax())
     if slopes[j] > SMALL_SLOPE:
         lines.append(f"caution: the slope of the {case.system.kind} reaches {slopes[j]:.2g} at "
@@ -206,9 +222,14 @@ def _checks(report, omega, amplitude):
     per_period = 2 * np.pi / (fastest * case.t_end / (len(report.rows) - 1))
     if per_period < 10:
         hertz = fastest / (2 * np.pi)
+        needed = math.ceil(10 * (len(report.rows) - 1) / per_period) + 1
+        advice = (f"raise [solve] points to at least {needed} in the case file for a resolved "
+                  f"history" if needed <= MAX_POINTS else
+                  f"even the most points accepted, {MAX_POINTS}, cannot resolve it over a run "
+                  f"this long")
         lines.append(f"caution: the CSV samples the fastest mode that moves ({hertz:.4g} Hz) at "
-                     f"{per_period:.3g} points a period; raise [solve] points for a resolved "
-                     f"history (the solution itself is computed to rtol)")
+                     f"{per_period:.3g} points a period; {advice} (the solution itself is "
+                     f"computed to rtol)")
     return lines
 
 
