@@ -12,7 +12,14 @@ import pytest
 from scipy.integrate import quad
 
 from appendage.__main__ import _one_line, main
-from appendage.casefile import MAX_SLOWNESS, MAX_STEPPED_PHASE, ROUND_OFF, case_from_mapping, clock
+from appendage.casefile import (
+    MAX_SLOWNESS,
+    MAX_STEPPED_EVALUATIONS,
+    ROUND_OFF,
+    STEPPED_COST,
+    case_from_mapping,
+    clock,
+)
 from appendage.initial import MAX_SLOPE
 from appendage.report import simulate, summary
 from appendage.schedules import Exponential, SquareLinear, Uniform
@@ -138,16 +145,37 @@ def test_too_soft_a_beam_is_refused_with_the_least_ei():
 
 @pytest.mark.parametrize("method, rtol, limit", [
     ("magnus", 1e-10, 1e-10 / ROUND_OFF), ("magnus", 1e-6, 1e-6 / ROUND_OFF),
-    ("DOP853", 1e-10, MAX_STEPPED_PHASE)])
+    ("DOP853", 1e-10, MAX_STEPPED_EVALUATIONS / STEPPED_COST["DOP853"][0]),
+    ("RK23", 1e-6, MAX_STEPPED_EVALUATIONS / (STEPPED_COST["RK23"][0]
+                                              * 1e-4 ** STEPPED_COST["RK23"][1]))])
 def test_too_stiff_a_beam_is_refused_with_the_largest_ei(method, rtol, limit):
     """Reference, by hand: mode 3 turns through Φ = λ_3² √(EI/m) (1/L0 - 1/L1)/V over the uniform
-    run; it may be at most rtol/ε (round-off), and 1e4 rad for solve_ivp's methods."""
+    run; it may be at most rtol/ε (round-off), and for solve_ivp's methods the evaluations they
+    spend, Φ times their cost per radian a (1e-10/rtol)^b, at most 4e5."""
     most = 0.5 * (limit / (LAMBDA[2] ** 2 * (1 / 2.0 - 1 / 30.0) / (28 / 300))) ** 2
     data = _with(BEAM, "solve", method=method, rtol=rtol)
     case_from_mapping(_with(data, "beam", EI=0.98 * most))
     message = _refusal(_with(data, "beam", EI=1.02 * most))
     assert "too stiff" in message and f"EI at most {most:.3g} N m²" in message
     assert ('method = "magnus"' in message) == (method != "magnus")
+
+
+def test_the_cost_per_radian_of_dop853():
+    """Reference: DOP853 (scipy) on the paper's square-linear case made 100 times softer, whose
+    mode 3 turns through Φ_3 = λ_3² √(EI/m) (2/c) ln(L1/L0) = 112 rad: the evaluations it
+    spends at rtol 1e-8 are Φ_3 times STEPPED_COST's rate there, within 30 % (the table's
+    power law interpolates between its measurements at 1e-10 and 1e-6)."""
+    import appendage as ap
+    from appendage.cases import Case
+
+    base = ap.paper_case("square")
+    case = Case(ap.Beam(base.system.EI / 100, base.system.m), base.schedule, base.f0,
+                base.fdot0, base.t_end)
+    phase = LAMBDA[2] ** 2 * math.sqrt(case.system.EI / case.system.m) * 2 / 38.0 * math.log(75)
+    spent = ap.integrate(case, np.linspace(0.0, case.t_end, 11), method="DOP853",
+                         rtol=1e-8).evaluations
+    per_radian, exponent = STEPPED_COST["DOP853"]
+    assert spent == pytest.approx(phase * per_radian * 100.0**-exponent, rel=0.3)
 
 
 def test_the_round_off_floor_is_measured_on_the_exact_solution():

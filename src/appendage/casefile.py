@@ -37,13 +37,13 @@ What the solvers and the paper's linear theory can stand for is checked once the
   vibration the velocity starts (its amplitude ḟ/ω): the linear theory keeps first order in it;
 - the slowness abs(L̇/L)/ω_1 at most ``MAX_SLOWNESS`` = 100 over the run: beyond, the length
   changes e-fold before mode 1 turns a hundredth of a radian, there is no vibration to describe,
-  and the closed forms' Bessel functions (Y_ν(z) ~ z^(-ν)) and the Magnus integrator break down;
+  and further on the closed forms' Bessel functions (Y_ν(z) ~ z^(-ν)) overflow and the Magnus
+  integrator fails (measured: from 5.6e5 on the example beam made softer);
 - the phase Φ_n = ∫ω_n dt of the fastest mode integrated at most rtol/ε (ε = 2.2e-16): the
   round-off of that phase, ε Φ_n, is the error floor of any double-precision solution (measured on
   Eq. 29's exact solution: 0.3 ε Φ_n), and it must stay below the rtol asked for; and, for
-  solve_ivp's methods, which step through every period, at most ``MAX_STEPPED_PHASE`` = 1e4 rad
-  (measured for DOP853 at rtol 1e-10: 35 evaluations and 0.01 s a radian, so 1e4 rad take about
-  a minute and a half).
+  solve_ivp's methods, which step through every period, Φ_n times the method's evaluations per
+  radian (``STEPPED_COST``) at most ``MAX_STEPPED_EVALUATIONS`` = 4e5, about two minutes.
 """
 
 import math
@@ -77,8 +77,15 @@ MAX_POINTS = 1_000_001
 MAX_SLOWNESS = 100.0
 """Largest abs(L̇/L)/ω_1 accepted (see the module docstring)."""
 
-MAX_STEPPED_PHASE = 1e4
-"""Largest phase (rad) of the fastest mode accepted for solve_ivp's methods."""
+STEPPED_COST = {"DOP853": (34.0, 0.136), "RK45": (90.7, 0.196), "RK23": (769.0, 0.346),
+                "Radau": (432.0, 0.25), "BDF": (75.0, 0.165), "LSODA": (26.0, 0.075)}
+"""Evaluations of Eq. 7 per radian of the fastest mode that each of solve_ivp's methods spends:
+(at rtol 1e-10, the exponent b of (1e-10/rtol)^b), measured on the paper's square-linear case
+made 100 times softer (Φ_3 = 112 rad) at rtol 1e-10 and 1e-6. An evaluation cost 0.2-0.7 ms."""
+
+MAX_STEPPED_EVALUATIONS = 4e5
+"""Most evaluations accepted for solve_ivp's methods (DOP853 at rtol 1e-10: Φ_n = 1.2e4 rad, 100
+s where it was measured)."""
 
 ROUND_OFF = float(np.finfo(float).eps)
 """ε of double precision, 2.2e-16: the relative round-off of a phase."""
@@ -341,11 +348,15 @@ def check_limits(case, settings):
     reason = (f"its round-off, {ROUND_OFF:.2g} Φ, must stay below [solve] rtol = "
               f"{settings.rtol:g}")
     other = f"a larger [solve] rtol (at most {rtol_range(settings.method)[1]:g})"
-    if settings.method != "magnus" and limit > MAX_STEPPED_PHASE:
-        limit = MAX_STEPPED_PHASE
-        reason = (f"method {settings.method!r} steps through every period and accepts at most "
-                  f"Φ = {MAX_STEPPED_PHASE:g} rad")
-        other = '[solve] method = "magnus", whose cost does not grow with the frequency'
+    if settings.method in STEPPED_COST:
+        per_radian, exponent = STEPPED_COST[settings.method]
+        per_radian *= (1e-10 / settings.rtol) ** exponent
+        if MAX_STEPPED_EVALUATIONS / per_radian < limit:
+            limit = MAX_STEPPED_EVALUATIONS / per_radian
+            reason = (f"method {settings.method!r} steps through every period, with about "
+                      f"{per_radian:.3g} evaluations a radian at this rtol: it accepts at most "
+                      f"Φ = {limit:.3g} rad ({MAX_STEPPED_EVALUATIONS:g} evaluations)")
+            other = '[solve] method = "magnus", whose cost does not grow with the frequency'
     if lg_phase > math.log10(limit):
         most = lg_group - 2 * (lg_phase - math.log10(limit))
         raise ValueError(f"{prefix} is too stiff for this run: mode {n} turns through "
