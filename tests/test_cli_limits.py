@@ -133,6 +133,19 @@ def test_a_velocity_that_starts_too_large_a_vibration_is_refused():
     assert "velocity" in message and "at most 0.2" in message
 
 
+def test_a_retraction_at_rest_starts_no_vibration():
+    """Reference, by hand: at rest (velocity 0) the rate of the tip deflection is 0 whatever L̇
+    (ḟ_i = -e (L̇/L) f_i, e = -1/2), so a retraction from rest starts no vibration to refuse.
+    Here ḟ_1/ω_1 alone would be one: L̇/L = (28/300)/30 = 3.11e-3 1/s against ω_1 =
+    λ_1² √(EI/m)/L² = 2.47e-3 rad/s (EI = 0.2 N m²), and the 4 m deflection's slope 1.3765 · 4/30 =
+    0.184 times their ratio 1.26 exceeds 0.2."""
+    data = {**BEAM, "beam": {"EI": 0.2, "m": 0.5},
+            "deployment": {"law": "uniform", "L0": 30.0, "L_end": 2.0, "duration": 300.0},
+            "initial": {"deflection": 4.0, "velocity": 0.0}}
+    case, _ = case_from_mapping(data)
+    assert case.fdot0[0] < 0
+
+
 def test_too_soft_a_beam_is_refused_with_the_least_ei():
     """Reference, by hand: uniform deployment, L̇/L = V/L and ω_1 = λ_1² √(EI/m)/L², so the
     slowness V L/(λ_1² √(EI/m)) is largest at L = 30 m, and stays at most 100 for
@@ -225,6 +238,24 @@ def test_a_tethers_second_mode_starts_from_its_antinode():
     np.testing.assert_allclose(case.f0, [0.0, 5.0 / math.sqrt(2)], rtol=1e-14, atol=1e-15)
     message = _refusal({**tether, "initial": {"deflection": 5.0, "mix": [0.0, 1.0]}})
     assert "node" in message and "at" in message and "modes_from_shape" not in message
+
+
+def test_the_summary_of_a_tethers_second_mode_measures_it_at_its_antinodes():
+    """Reference: mode 2 alone, 5 m at ξ = 1/4, has a node at the middle, where the summary
+    would measure round-off; its amplitude at the antinodes starts at the 5 m given, and the
+    initial midpoint deflection is 0 (√2 sin(π) = 0), not a round-off digit."""
+    import re
+
+    tether = {"tether": {"ms": 550.0, "rho": 8.3e-3, "Omega": 1.16e-3},
+              "deployment": {"law": "exponential", "L0": 2e4, "L_end": 1e4, "duration": 2e3},
+              "initial": {"deflection": 5.0, "at": 0.25, "mix": [0.0, 1.0]},
+              "solve": {"points": 201}}
+    case, s = case_from_mapping(tether)
+    text = " ".join(summary(simulate(case, s.method, s.rtol, s.points)).split())
+    assert "initial midpoint deflection 0 m;" in text
+    found = re.search(r"amplitude of mode 2 at its antinodes \(a node at the midpoint\): "
+                      r"([0-9.]+) m at L = 2e\+04 m", text)
+    assert found and float(found.group(1)) == pytest.approx(5.0, rel=1e-3), text
 
 
 def test_a_beam_deflection_at_its_middle():

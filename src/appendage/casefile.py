@@ -314,7 +314,7 @@ def check_limits(case, settings):
     q = p / 2.0
     lg_root_k = 0.5 * (lg_group + np.log10(kappa))
     L = schedule.length(np.array([0.0, case.t_end]))
-    relative_rate = np.abs(schedule.rate(np.array([0.0, case.t_end]))) / L
+    relative_rate = schedule.rate(np.array([0.0, case.t_end])) / L   # L̇/L at the ends, 1/s
     with np.errstate(divide="ignore", over="ignore", under="ignore"):
         omega0 = 10.0 ** (lg_root_k - q * math.log10(L0))
         rates = case.fdot0 + system.length_exponent * relative_rate[0] * case.f0
@@ -333,7 +333,7 @@ def check_limits(case, settings):
         return (f"{name} must be {words} {_power(lg)} {unit} (the other parameters as given: "
                 f"{first} {words} {value} {system.parameters[first]})")
 
-    lg_slowness = np.log10(relative_rate) - lg_root_k[0] + q * np.log10(L)
+    lg_slowness = np.log10(np.abs(relative_rate)) - lg_root_k[0] + q * np.log10(L)
     end = int(np.argmax(lg_slowness))
     if lg_slowness[end] > math.log10(MAX_SLOWNESS):
         least = lg_group + 2 * (lg_slowness[end] - math.log10(MAX_SLOWNESS))

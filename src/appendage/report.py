@@ -118,7 +118,7 @@ def summary(report):
     case, numerical = report.case, report.numerical
     n, where = numerical.f.shape[0], case.system.observed_place
     lines = [describe(case),
-             f"initial {where} deflection {numerical.deflection[0]:.4g} m; modes "
+             f"initial {where} deflection {_initial_deflection(case, numerical):.4g} m; modes "
              f"integrated n = {n} ({report.method}, rtol = {report.rtol:g}); "
              f"{len(report.rows)} output times in the CSV"]
     omega = modal_frequency(case, np.array([0.0, case.t_end]))
@@ -160,6 +160,15 @@ def in_file_terms(text):
     return text
 
 
+def _initial_deflection(case, numerical):
+    """The deflection of ``numerical`` at t = 0 (m), 0 where it is round-off: below ``_NODE``
+    times the largest deflection of a started mode (at a node of every mode started)."""
+    u = float(numerical.deflection[0])
+    scale = case.schedule.L0 ** case.system.length_exponent
+    largest = 2.0 * scale * np.abs(case.f0).max()   # abs(φ_i) ≤ 2 (Eqs. 6a, 34b)
+    return 0.0 if abs(u) < _NODE * largest else u
+
+
 def _wrap(line, width=90):
     """A prose line of the summary wrapped at ``width`` (table rows are left alone)."""
     if len(line) <= width or line.startswith(" ") or line.startswith("mode "):
@@ -172,11 +181,15 @@ def _growth(report, amplitude):
     numerical solution), against the paper's law, and whether that adiabatic amplitude means
     anything here."""
     case, numerical = report.case, report.numerical
-    mode = int(np.argmax(amplitude.deflection[:, 0]))
-    a = amplitude.deflection[mode]
     L = numerical.length
+    largest = _antinode_amplitude(case, amplitude)
+    mode = int(np.argmax(largest[:, 0]))
+    if amplitude.deflection[mode, 0] > _NODE * largest[mode, 0]:
+        a, place = amplitude.deflection[mode], f"the {case.system.observed_place}"
+    else:   # a node at the observed point: its amplitude there is round-off
+        a, place = largest[mode], f"its antinodes (a node at the {case.system.observed_place})"
     exponent, law = case.system.amplitude_exponent, case.system.amplitude_law
-    lines = [f"amplitude of mode {mode + 1} at the {case.system.observed_place}: {a[0]:.4g} m "
+    lines = [f"amplitude of mode {mode + 1} at {place}: {a[0]:.4g} m "
              f"at L = {L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth "
              f"x{a[-1] / a[0]:.4g}; the {law} law gives x{(L[-1] / L[0]) ** exponent:.4g}"]
     if np.all(a > 0):
@@ -190,6 +203,20 @@ def _growth(report, amplitude):
                      f"abs(L̇/L) ≪ ω; here abs(L̇/L)/ω of mode {mode + 1} reaches "
                      f"{slowness:.3g} (above {SLOW:g}), so its growth and exponent are rough")
     return lines
+
+
+_NODE = 1e-9
+"""A share of the observed point below this fraction of a mode's largest deflection: a node."""
+
+
+def _antinode_amplitude(case, amplitude):
+    """Each mode's adiabatic amplitude where its shape is largest, a_i L^e max abs(φ_i) (m), shape
+    (n, len(t)); at the observed point of a beam (its tip) and of a tether's odd modes this is
+    ``amplitude.deflection``."""
+    xi = np.linspace(0.0, 1.0, 401)
+    n = amplitude.modal.shape[0]
+    peaks = np.array([np.abs(case.system.shape(i, xi)).max() for i in range(1, n + 1)])
+    return amplitude.modal * amplitude.length ** case.system.length_exponent * peaks[:, None]
 
 
 def _checks(report, omega, amplitude):
