@@ -781,6 +781,8 @@ def test_the_summary_cautions_where_its_numbers_are_rough():
     assert 0.0 < float(caution.group(3)) < 100.0
     assert re.search(r"fastest mode that moves \(195.5 Hz\) at 0.17\d points a period; even the "
                      r"most points accepted, 1000001, cannot resolve it", text)
+    assert "The CSV's bessel_m column holds the exact form." in text
+    assert "form='" not in text and "method='" not in text, "advice in the case file's terms"
     worked, _ = case_from_mapping(WORKED)
     assert "caution" not in summary(simulate(worked))
 

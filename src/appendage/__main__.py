@@ -5,7 +5,7 @@ file's keys: ``appendage.casefile``) and writes the deflection history as CSV, a
 PDF) and a text summary; ``--paper NAME`` does the same for one of the paper's cases.
 ``python -m appendage figures --out DIR`` writes Figs. 2-5 as PNG, SVG and PDF;
 ``python -m appendage --version`` prints the package's version. Progress bars appear on a
-terminal only; errors are one line on stderr with exit code 2.
+terminal only; errors are one line on stderr with exit code 2, warnings one line each.
 """
 
 import argparse
@@ -67,7 +67,11 @@ def _parser():
                     "Writes STEM.csv (t, L, deflections), STEM.png/.svg/.pdf and "
                     "STEM-summary.txt, and prints the summary. The case file's keys are "
                     "documented in appendage.casefile (python -c 'import appendage.casefile; "
-                    "help(appendage.casefile)').")
+                    "help(appendage.casefile)'). A case that the paper's linear theory or double "
+                    "precision cannot represent (an initial slope above 0.2, an appendage too "
+                    "soft to vibrate during its deployment, more phase than rtol allows) is "
+                    "refused before it runs. Every error is one line on stderr, naming the key "
+                    "and the range allowed, with exit code 2.")
     source = simulate.add_mutually_exclusive_group(required=True)
     source.add_argument("case", nargs="?", type=Path, help="the case file (TOML)")
     source.add_argument("--paper", choices=CASE_NAMES, help="one of the paper's cases instead")
