@@ -208,6 +208,22 @@ def test_the_round_off_floor_is_measured_on_the_exact_solution():
     assert 0.1 * ROUND_OFF * phase < error / np.abs(exact).max() < ROUND_OFF * phase
 
 
+def test_the_switches_frequencies_count_in_the_phase():
+    """Reference, by hand: with tether_weight the tension 3 ms Ω² L gains 1.5 ρ Ω² L² (1 - ξ²),
+    up to ρL/(2 ms) = 5e3 times more (ms = 1 kg, ρ = 0.1 kg/m, L = 1e5 m), so the frequencies
+    rise about √5e3 = 70 times: the bare phase of mode 3, 3π √(3 ms Ω²/ρ) ∫ L^(-1/2) dt = 3.9e3
+    rad over 2e7 s, passes DOP853's bound at rtol 1e-10 (4e5/34 = 1.2e4 rad), the weighted one
+    does not, and the refusal names the switch, not a parameter range it cannot state."""
+    data = {"tether": {"ms": 1.0, "rho": 0.1, "Omega": 1e-3},
+            "deployment": {"law": "exponential", "L0": 1e5, "L_end": 5e4, "duration": 2e7},
+            "initial": {"deflection": 10.0, "mix": [1.0, 0.0, 0.5]},
+            "solve": {"method": "DOP853"}}
+    case, _ = case_from_mapping(data)
+    weighted = _with(data, "tether", tether_weight=True)
+    message = _refusal(weighted)
+    assert "(tether_weight on) is too stiff" in message and "times lower" in message
+
+
 def test_a_deployment_past_zero_length_names_the_duration():
     """Reference, by hand: L = 30 - 0.2 t reaches zero at t = 150 s."""
     data = {**BEAM, "deployment": {"law": "uniform", "L0": 30.0, "V": -0.2, "duration": 300.0}}

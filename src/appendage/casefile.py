@@ -55,6 +55,7 @@ import numpy as np
 
 from . import validation
 from .cases import LENGTH_RANGE, MAX_INTEGRATED_MODES, Case
+from .envelopes import modal_frequency
 from .initial import MAX_SLOPE, largest_slope, modes_from_deflection
 from .numerical import METHODS, rtol_range
 from .schedules import Exponential, SquareLinear, Uniform
@@ -294,10 +295,12 @@ def _power(lg):
 def check_limits(case, settings):
     """Raise a ValueError unless ``case``, solved with ``settings``, lies where the paper's linear
     theory and double-precision solvers hold (the module docstring gives the three bounds and why):
-    the initial slope, the slowness abs(L̇/L)/ω_1 and the phase of the fastest mode. The bare
-    frequencies ω_i = √k_i L^(-p/2) are used (the switches shift them little where the bounds
-    bite); abs(L̇/L)/ω_1 is a power of L for each law, so its largest value is at an end of the
-    run. Returns None."""
+    the initial slope, the slowness abs(L̇/L)/ω_1 and the phase of the fastest mode. They are
+    judged first with the bare frequencies ω_i = √k_i L^(-p/2), for which abs(L̇/L)/ω_1 is a
+    power of L under each law (largest at an end of the run) and Φ_i has a closed form
+    (``clock``); then, with a switch on, again with the slowness and the phase scaled by the
+    extreme ratios of the frozen frequencies (``envelopes.modal_frequency``) to the bare ones at
+    201 times. Returns None."""
     system, schedule, n = case.system, case.schedule, case.n
     L0 = schedule.L0
     where = "[initial]"
@@ -328,22 +331,47 @@ def check_limits(case, settings):
     prefix = f"[{system.kind}] {name} = {_power(lg_group)} {unit}"
     first = next(iter(system.parameters))
 
-    def bound(words, lg):   # the bound on the group, and on its first parameter
-        value = _power(lg + math.log10(getattr(system, first)) - lg_group)
-        return (f"{name} must be {words} {_power(lg)} {unit} (the other parameters as given: "
-                f"{first} {words} {value} {system.parameters[first]})")
+    def bound(words, change, name):   # the group and its first parameter changed by 10**change
+        value = _power(change + math.log10(getattr(system, first)))
+        return (f"{name} must be {words} {_power(lg_group + change)} {unit} (the other "
+                f"parameters as given: {first} {words} {value} {system.parameters[first]})")
 
     lg_slowness = np.log10(np.abs(relative_rate)) - lg_root_k[0] + q * np.log10(L)
+    with np.errstate(divide="ignore", over="ignore"):
+        lg_phase = lg_root_k[-1] + math.log10(abs(clock(schedule, case.t_end, q)))
+    _judge(case, settings, lg_slowness, L, lg_phase, bound, prefix, name)
+    if not system.is_paper_model:   # the switches' terms, where the bare frequencies are sane
+        t = np.linspace(0.0, case.t_end, 201)
+        bare = np.sqrt(system.stiffness(schedule.length(t), n))
+        try:
+            frozen = modal_frequency(case, t)
+        except ValueError:   # no stiffness left: the report says so
+            return
+        lg_slowness = lg_slowness - math.log10((frozen[0] / bare[0]).min())
+        lg_phase = lg_phase + math.log10(max(1.0, (frozen[-1] / bare[-1]).max()))
+        on = ", ".join(k for k in system.switches if getattr(system, k))
+
+        def factor(_words, change, _name):   # the switches' terms set the frequencies here
+            return (f"the frequencies, which {on} change here, must be at least "
+                    f"{_power(abs(change) / 2)} times {'higher' if change > 0 else 'lower'}")
+
+        _judge(case, settings, lg_slowness, L, lg_phase, factor, f"[{system.kind}] ({on} on)",
+               name)
+
+
+def _judge(case, settings, lg_slowness, L, lg_phase, bound, prefix, name):
+    """Refuse ``case`` if log10 of its largest slowness (``lg_slowness`` at the lengths ``L`` of
+    the ends) or of the phase of its fastest mode (``lg_phase``) exceeds the bounds of
+    ``check_limits``; ``bound(words, lg)`` words the range of the stiffness group ``name``."""
+    n = case.n
     end = int(np.argmax(lg_slowness))
     if lg_slowness[end] > math.log10(MAX_SLOWNESS):
-        least = lg_group + 2 * (lg_slowness[end] - math.log10(MAX_SLOWNESS))
+        least = 2 * (lg_slowness[end] - math.log10(MAX_SLOWNESS))
         raise ValueError(f"{prefix} is too soft to vibrate during this deployment: "
                          f"abs(L̇/L)/ω_1 reaches {_power(lg_slowness[end])} at L = {L[end]:.4g} m, "
                          f"above {MAX_SLOWNESS:g} (the length changes e-fold before mode 1 turns "
-                         f"1/{MAX_SLOWNESS:g} rad): {bound('at least', least)}"
-                         f", or the deployment slower")
-    with np.errstate(divide="ignore", over="ignore"):
-        lg_phase = lg_root_k[-1] + math.log10(abs(clock(schedule, case.t_end, q)))
+                         f"1/{MAX_SLOWNESS:g} rad): {bound('at least', least, name)}, or the "
+                         f"deployment slower")
     limit = settings.rtol / ROUND_OFF
     reason = (f"its round-off, {ROUND_OFF:.2g} Φ, must stay below [solve] rtol = "
               f"{settings.rtol:g}")
@@ -358,10 +386,10 @@ def check_limits(case, settings):
                       f"Φ = {limit:.3g} rad ({MAX_STEPPED_EVALUATIONS:g} evaluations)")
             other = '[solve] method = "magnus", whose cost does not grow with the frequency'
     if lg_phase > math.log10(limit):
-        most = lg_group - 2 * (lg_phase - math.log10(limit))
+        most = -2 * (lg_phase - math.log10(limit))
         raise ValueError(f"{prefix} is too stiff for this run: mode {n} turns through "
                          f"Φ = {_power(lg_phase)} rad, and {reason}: "
-                         f"{bound('at most', most)}; or {other}, fewer "
+                         f"{bound('at most', most, name)}; or {other}, fewer "
                          f"[solve] modes, or a shorter run")
 
 
