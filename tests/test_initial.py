@@ -384,3 +384,60 @@ def test_shape_errors(kwargs, match):
                  "n": 3, **kwargs}
     with pytest.raises(ValueError, match=match):
         ap.modes_from_shape(**arguments)
+
+
+# --------------------------------------------------------------------------------------------
+# a deflection at another point (at), and the slope of a state
+
+
+@pytest.mark.parametrize("system, schedule, at, mix", [
+    (TETHER, RETRIEVAL, 0.25, (0.0, 1.0)),        # mode 2 from its antinode
+    (TETHER, RETRIEVAL, 0.3, (1.0, 2.0, -1.0)),
+    (BEAM, UNIFORM, 0.5, (1.0, 1.0)),
+    (BEAM, SQUARE, 0.8, (2.0, 0.0, 1.0)),
+])
+def test_a_deflection_and_velocity_at_a_point(system, schedule, at, mix, mp_cantilever,
+                                              mp_string):
+    """Reference: the mpmath shapes (conftest) at ξ = at, u(ξL) = L^e Σ f_i φ_i(ξ) (Eqs. 5a, 34a)
+    carrying deflection · mix_i/sum(mix) per mode; and the case integrated by DOP853 (rtol
+    1e-12), u(at·L, t) at that fixed ξ differentiated at t = 0 by the 7-point stencil: the
+    velocity given."""
+    deflection, velocity = 0.04, -0.3
+    f0, fdot0 = ap.modes_from_deflection(system, schedule, deflection, velocity, mix, at=at)
+    phi = reference_shape(system, mp_cantilever, mp_string)
+    L0, e = schedule.L0, system.length_exponent
+    per_mode = np.array([L0**e * f0[i] * phi(i + 1, at)[0] for i in range(len(mix))])
+    np.testing.assert_allclose(per_mode, deflection * np.asarray(mix) / sum(mix), rtol=0,
+                               atol=1e-13 * deflection)
+    h = fastest_period(system, schedule, len(mix)) / 200
+    solution = integrate_tiny(system, schedule, f0, fdot0, h)
+    at_point = system.displacement(solution.f, solution.length, at)
+    assert math.isclose(rate_at_zero(at_point, h), velocity, rel_tol=1e-6)
+
+
+@pytest.mark.parametrize("at", [0.0, -0.1, 1.01, float("nan"), True])
+def test_at_must_lie_on_the_appendage(at):
+    with pytest.raises(ValueError, match="at"):
+        ap.modes_from_deflection(BEAM, UNIFORM, 0.1, at=at)
+
+
+def test_a_node_at_the_point_is_refused_naming_at():
+    """Reference: √2 sin(2π · 1/2) = 0, mode 2 of a tether has a node at the middle."""
+    with pytest.raises(ValueError, match=r"mode\(s\) 2.*node at xi = at = 0.5.*another point"):
+        ap.modes_from_deflection(TETHER, RETRIEVAL, 1.0, mix=(1.0, 1.0))
+
+
+@pytest.mark.parametrize("system, L", [(BEAM, 2.0), (TETHER, 2e4)])
+def test_largest_slope_against_finite_differences(system, L):
+    """Reference: numpy.gradient of u(y) = system.displacement on 20001 points, for three
+    modal states at once (shape (n, 3)) and one (shape (n,))."""
+    from appendage.initial import largest_slope
+
+    f = np.array([[0.2, -0.01, 0.0], [0.03, 0.05, 1.0], [0.007, 0.0, -0.2]])
+    if system is TETHER:
+        f = f * 100.0
+    y = np.linspace(0.0, L, 20001)
+    reference = [np.abs(np.gradient(system.displacement(f[:, k], L, y / L), y)).max()
+                 for k in range(3)]
+    np.testing.assert_allclose(largest_slope(system, f, np.full(3, L)), reference, rtol=2e-3)
+    assert largest_slope(system, f[:, 0], L) == pytest.approx(reference[0], rel=2e-3)
