@@ -22,7 +22,7 @@ value out of range, is a ``ValueError`` naming it. The file, with units::
                                 # ... or modal coordinates: f0 = [...], fdot0 = [...]
                                 #   (m^(3/2) and m^(3/2)/s for a beam, m and m/s for a tether:
                                 #   there u = Σ f_i √2 sin(iπy/L), so f0 = [0.0, 5.0] is mode 2
-                                #   with 5 m at its antinodes)
+                                #   with 5√2 = 7.07 m at its antinodes)
 
     [solve]                     # optional
     modes = 3                   # modes integrated (default: the case's n; at most 20)
@@ -38,7 +38,7 @@ What the solvers and the paper's linear theory can stand for is checked once the
 - the slowness abs(L̇/L)/ω_1 at most ``MAX_SLOWNESS`` = 100 over the run: beyond, the length
   changes e-fold before mode 1 turns a hundredth of a radian, there is no vibration to describe,
   and further on the closed forms' Bessel functions (Y_ν(z) ~ z^(-ν)) overflow and the Magnus
-  integrator fails (measured: from 5.6e5 on the example beam made softer);
+  integrator fails (measured on the example beam made softer: it ran at 5.6e4, failed at 5.6e5);
 - the phase Φ_n = ∫ω_n dt of the fastest mode integrated at most rtol/ε (ε = 2.2e-16): the
   round-off of that phase, ε Φ_n, is the error floor of any double-precision solution (measured on
   Eq. 29's exact solution: 0.3 ε Φ_n), and it must stay below the rtol asked for; and, for
