@@ -5,7 +5,7 @@ file's keys: ``appendage.casefile``) and writes the deflection history as CSV, a
 PDF) and a text summary; ``--paper NAME`` does the same for one of the paper's cases.
 ``python -m appendage figures --out DIR`` writes Figs. 2-5 as PNG, SVG and PDF;
 ``python -m appendage --version`` prints the package's version. Progress bars appear on a
-terminal only; errors are one line on stderr with exit code 2.
+terminal only; errors are one line on stderr with exit code 2, warnings one line each.
 """
 
 import argparse
@@ -67,7 +67,11 @@ def _parser():
                     "Writes STEM.csv (t, L, deflections), STEM.png/.svg/.pdf and "
                     "STEM-summary.txt, and prints the summary. The case file's keys are "
                     "documented in appendage.casefile (python -c 'import appendage.casefile; "
-                    "help(appendage.casefile)').")
+                    "help(appendage.casefile)'). A case that the paper's linear theory or double "
+                    "precision cannot represent (an initial slope above 0.2, an appendage too "
+                    "soft to vibrate during its deployment, more phase than rtol allows) is "
+                    "refused before it runs. Every error is one line on stderr, naming the key "
+                    "and the range allowed, with exit code 2.")
     source = simulate.add_mutually_exclusive_group(required=True)
     source.add_argument("case", nargs="?", type=Path, help="the case file (TOML)")
     source.add_argument("--paper", choices=CASE_NAMES, help="one of the paper's cases instead")
@@ -120,17 +124,33 @@ def _simulate(args):
     print("wrote " + ", ".join(str(p) for p in paths))
 
 
+def _one_line(error):
+    """The message of ``error`` on one line, with advice in the case file's terms
+    (``report.FILE_ADVICE``)."""
+    from .report import in_file_terms
+
+    return in_file_terms(" ".join(str(error).split()))
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """warnings.showwarning for the command line: one line on stderr, no source line."""
+    print(f"{PROG}: warning: {_one_line(message)}", file=sys.stderr)
+
+
 def main(argv=None):
     """Run the command line with ``argv`` (default sys.argv[1:]); returns the exit code."""
+    import warnings
+
     args = _parser().parse_args(argv)
     import matplotlib
 
     matplotlib.use("Agg")
     try:
-        {"figures": _figures, "simulate": _simulate}[args.command](args)
-    except (ValueError, OSError, RuntimeError) as error:
-        message = " ".join(str(error).split())
-        print(f"{PROG}: error: {message}", file=sys.stderr)
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            {"figures": _figures, "simulate": _simulate}[args.command](args)
+    except (ValueError, OSError, RuntimeError, ArithmeticError) as error:
+        print(f"{PROG}: error: {_one_line(error)}", file=sys.stderr)
         return 2
     return 0
 

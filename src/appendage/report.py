@@ -4,6 +4,7 @@ exact Bessel and the asymptotic forms where the case has them, and a short text 
 and whether the asymptotic form holds there). ``python -m appendage simulate`` writes it out as
 CSV, a figure and the summary."""
 
+import math
 import textwrap
 import warnings
 from dataclasses import dataclass, field
@@ -17,13 +18,15 @@ from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_
 from .casefile import MAX_POINTS, describe
 from .comparison import Comparison, compare, nearest_index
 from .envelopes import fit_exponent, modal_amplitude, modal_frequency
+from .initial import largest_slope
 from .numerical import integrate
 
 SLOW = 0.1
 """Largest slowness abs(L̇/L)/ω_i at which the summary trusts the adiabatic amplitude."""
 
-LARGE_DEFLECTION = 0.1
-"""Largest peak deflection / length at which the summary does not remind of the linear theory."""
+SMALL_SLOPE = 0.1
+"""Largest slope abs(∂u/∂y) at which the summary does not remind of the linear theory, which
+errs by terms of the order of the slope squared (1 % at 0.1; see ``appendage.initial``)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,6 +61,8 @@ def _check(case, points):
     try:
         modal_frequency(case, np.linspace(0.0, case.t_end, 201))
     except ValueError as error:
+        if not getattr(case.system, "axial_inertia", False):
+            raise
         raise ValueError(f"{error} (with axial_inertia, the deployment's acceleration L̈ must "
                          f"stay below what the stiffness or tension can carry)") from None
 
@@ -113,7 +118,7 @@ def summary(report):
     case, numerical = report.case, report.numerical
     n, where = numerical.f.shape[0], case.system.observed_place
     lines = [describe(case),
-             f"initial {where} deflection {numerical.deflection[0]:.4g} m; modes "
+             f"initial {where} deflection {_initial_deflection(case, numerical):.4g} m; modes "
              f"integrated n = {n} ({report.method}, rtol = {report.rtol:g}); "
              f"{len(report.rows)} output times in the CSV"]
     omega = modal_frequency(case, np.array([0.0, case.t_end]))
@@ -136,8 +141,32 @@ def summary(report):
     lines += _growth(report, amplitude)
     lines += _checks(report, omega, amplitude)
     lines.append("")
-    lines += _validity(report, nu, z)
+    lines += [in_file_terms(line) for line in _validity(report, nu, z)]
     return "\n".join(_wrap(line) for line in lines) + "\n"
+
+
+FILE_ADVICE = {"; use integrate": "",
+               " Use form='bessel'.": " The CSV's bessel_m column holds the exact form.",
+               "try method='DOP853'": 'set [solve] method = "DOP853" in the case file'}
+"""Advice in the package's messages that names a call or a keyword argument, and the same advice
+in the terms of the summary's reader, who has the case file and the CSV (the summary already
+holds the numerical solution that "use integrate" points to)."""
+
+
+def in_file_terms(text):
+    """``text`` with each advice of ``FILE_ADVICE`` in the case file's terms."""
+    for api, file in FILE_ADVICE.items():
+        text = text.replace(api, file)
+    return text
+
+
+def _initial_deflection(case, numerical):
+    """The deflection of ``numerical`` at t = 0 (m), 0 where it is round-off: below ``_NODE``
+    times the largest deflection of a started mode (at a node of every mode started)."""
+    u = float(numerical.deflection[0])
+    scale = case.schedule.L0 ** case.system.length_exponent
+    largest = 2.0 * scale * np.abs(case.f0).max()   # abs(φ_i) ≤ 2 (Eqs. 6a, 34b)
+    return 0.0 if abs(u) < _NODE * largest else u
 
 
 def _wrap(line, width=90):
@@ -152,11 +181,15 @@ def _growth(report, amplitude):
     numerical solution), against the paper's law, and whether that adiabatic amplitude means
     anything here."""
     case, numerical = report.case, report.numerical
-    mode = int(np.argmax(amplitude.deflection[:, 0]))
-    a = amplitude.deflection[mode]
     L = numerical.length
+    largest = _antinode_amplitude(case, amplitude)
+    mode = int(np.argmax(largest[:, 0]))
+    if amplitude.deflection[mode, 0] > _NODE * largest[mode, 0]:
+        a, place = amplitude.deflection[mode], f"the {case.system.observed_place}"
+    else:   # a node at the observed point: its amplitude there is round-off
+        a, place = largest[mode], f"its antinodes (a node at the {case.system.observed_place})"
     exponent, law = case.system.amplitude_exponent, case.system.amplitude_law
-    lines = [f"amplitude of mode {mode + 1} at the {case.system.observed_place}: {a[0]:.4g} m "
+    lines = [f"amplitude of mode {mode + 1} at {place}: {a[0]:.4g} m "
              f"at L = {L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth "
              f"x{a[-1] / a[0]:.4g}; the {law} law gives x{(L[-1] / L[0]) ** exponent:.4g}"]
     if np.all(a > 0):
@@ -172,6 +205,20 @@ def _growth(report, amplitude):
     return lines
 
 
+_NODE = 1e-9
+"""A share of the observed point below this fraction of a mode's largest deflection: a node."""
+
+
+def _antinode_amplitude(case, amplitude):
+    """Each mode's adiabatic amplitude where its shape is largest, a_i L^e max abs(φ_i) (m), shape
+    (n, len(t)); at the observed point of a beam (its tip) and of a tether's odd modes this is
+    ``amplitude.deflection``."""
+    xi = np.linspace(0.0, 1.0, 401)
+    n = amplitude.modal.shape[0]
+    peaks = np.array([np.abs(case.system.shape(i, xi)).max() for i in range(1, n + 1)])
+    return amplitude.modal * amplitude.length ** case.system.length_exponent * peaks[:, None]
+
+
 def _checks(report, omega, amplitude):
     """The peak deflection against the length (linear theory), the modes excited by coupling,
     and whether the CSV's times resolve the fastest mode (``omega``: the frequencies at the start
@@ -181,10 +228,16 @@ def _checks(report, omega, amplitude):
     k = int(u.argmax())
     lines = [f"peak |deflection| {u[k]:.4g} m at t = {report.t[k]:.4g} s; final deflection "
              f"{numerical.deflection[-1]:.4g} m"]
-    ratio = float((u / numerical.length).max())
-    if ratio > LARGE_DEFLECTION:
-        lines.append(f"caution: the deflection reaches {ratio:.3g} of the length; the paper's "
-                     f"linear theory assumes deflections small against it")
+    slopes = np.concatenate([largest_slope(case.system, f, L) for f, L in
+                             zip(np.array_split(numerical.f, 50, axis=1),
+                                 np.array_split(numerical.length, 50), strict=True)])
+    j = int(slopes.argmax())
+    if slopes[j] > SMALL_SLOPE:
+        lines.append(f"caution: the slope of the {case.system.kind} reaches {slopes[j]:.2g} at "
+                     f"t = {report.t[j]:.4g} s (the {case.system.observed_place} deflection is "
+                     f"then {100 * u[j] / numerical.length[j]:.3g} % of the length); the paper's "
+                     f"linear theory keeps only first order in the slope, and errs there by "
+                     f"terms of the order of its square, {100 * slopes[j]**2:.2g} %")
     share = amplitude.deflection.max(axis=1)
     at_rest = np.flatnonzero(~case.started & (share > 0.01 * u.max()))
     for i in at_rest:
@@ -196,9 +249,14 @@ def _checks(report, omega, amplitude):
     per_period = 2 * np.pi / (fastest * case.t_end / (len(report.rows) - 1))
     if per_period < 10:
         hertz = fastest / (2 * np.pi)
+        needed = math.ceil(10 * (len(report.rows) - 1) / per_period) + 1
+        advice = (f"raise [solve] points to at least {needed} in the case file for a resolved "
+                  f"history" if needed <= MAX_POINTS else
+                  f"even the most points accepted, {MAX_POINTS}, cannot resolve it over a run "
+                  f"this long")
         lines.append(f"caution: the CSV samples the fastest mode that moves ({hertz:.4g} Hz) at "
-                     f"{per_period:.3g} points a period; raise [solve] points for a resolved "
-                     f"history (the solution itself is computed to rtol)")
+                     f"{per_period:.3g} points a period; {advice} (the solution itself is "
+                     f"computed to rtol)")
     return lines
 
 
