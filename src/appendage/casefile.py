@@ -2,9 +2,10 @@
 ``python -m appendage simulate CASE.toml``. Every key is checked; an unknown or missing key, or a
 value out of range, is a ``ValueError`` naming it. The file, with units::
 
-    [beam]                      # or [tether]: ms (kg), rho (kg/m), Omega (rad/s),
-    EI = 500.0                  #   tether_weight, axial_inertia (true/false, default false)
-    m = 0.5                     # beam: EI (N m²), m (kg/m), axial_inertia (default false)
+    [beam]                      # or [tether]: ms (kg), rho (kg/m), Omega (rad/s) and the
+    EI = 500.0                  #   switches tether_weight, axial_inertia, orbit_stiffness
+    m = 0.5                     #   (true/false, default false); beam: EI (N m²), m (kg/m),
+                                #   axial_inertia (default false)
 
     [deployment]
     law = "uniform"             # "uniform" (Eq. 9), "exponential" (17, 37), "square-linear" (23)
