@@ -8,8 +8,8 @@ BIN := $(VENV)/bin
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
-.PHONY: book test test-without-browser python chromium lint unit notebooks book-from-outputs \
-	browser portability benchmark validate clean
+.PHONY: book test test-without-browser python chromium tex tex-packages lint unit notebooks book-from-outputs \
+	browser pdf portability benchmark validate clean
 
 # Nothing here sets a BLAS variable: the pages and tests pass with any kernel and thread count
 # (make portability), and the package limits BLAS threads itself where that is faster.
@@ -23,6 +23,16 @@ python:
 chromium:
 	@test -x $(CHROMIUM) || { echo "make: the browser check needs Chromium at $(CHROMIUM): \
 	apt-get install chromium, or make test CHROMIUM=/path, or make test-without-browser"; exit 1; }
+
+# The PDF's TeX Live, fonts and poppler, from Debian (.ci/run installs them).
+TEX_PACKAGES := texlive-xetex texlive-latex-extra texlive-fonts-recommended fonts-freefont-otf \
+	fonts-dejavu-core fonts-lmodern latexmk poppler-utils
+tex-packages:
+	@echo $(TEX_PACKAGES)
+tex:
+	@command -v xelatex >/dev/null && command -v latexmk >/dev/null && \
+	  command -v pdftotext >/dev/null || { echo "make: the PDF needs TeX Live and poppler: \
+	apt-get install --no-install-recommends $(TEX_PACKAGES)"; exit 1; }
 
 PACKAGE := $(sort $(wildcard src/appendage/*.py)) environment.txt
 
@@ -49,7 +59,7 @@ lint: $(BIN)/.installed
 	$(BIN)/ruff check src tests book/*.ipynb
 
 unit: $(BIN)/.installed
-	$(BIN)/python -m pytest tests -m "not browser and not slow"
+	$(BIN)/python -m pytest tests -m "not browser and not slow and not pdf"
 
 # Strict nbval executes every notebook once and compares each output with the committed one
 # (pyproject's addopts give the sanitize file and the current environment's kernel).
@@ -65,6 +75,19 @@ book-from-outputs: $(BIN)/.installed
 
 browser: chromium $(BIN)/.installed
 	APPENDAGE_REQUIRE_BUILD=1 APPENDAGE_CHROMIUM=$(CHROMIUM) $(BIN)/python -m pytest tests -m browser
+
+# The whole book as one PDF, _build/latex/appendage.pdf: Sphinx's LaTeX builder (xelatex) on the
+# committed outputs, as book-from-outputs (nothing re-executed), then read back by
+# tests/test_pdf.py (every page, every figure, the equations typeset). Its LaTeX log is
+# _build/pdf.log.
+pdf: tex $(BIN)/.installed
+	mkdir -p _build
+	sed -e 's/^  execute_notebooks: .*/  execute_notebooks: "off"/' _config.yml > .config-pdf.yml
+	rm -rf _build/latex
+	$(BIN)/jupyter-book build . --config .config-pdf.yml --builder pdflatex -W -n --keep-going \
+	  > _build/pdf.log 2>&1 || { tail -n 40 _build/pdf.log; rm -f .config-pdf.yml; exit 1; }
+	rm -f .config-pdf.yml
+	APPENDAGE_REQUIRE_PDF=1 $(BIN)/python -m pytest tests/test_pdf.py -m pdf
 
 test: chromium lint unit notebooks book-from-outputs browser
 

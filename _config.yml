@@ -31,6 +31,10 @@ html:
   # it works offline (the page's source from _sources/, print to PDF): tests/test_browser.py
   use_download_button: true
 
+latex:
+  latex_documents:
+    targetname: appendage.tex
+
 launch_buttons:
   thebe: false
   binderhub_url: ""
@@ -45,7 +49,24 @@ sphinx:
     paper_numbers: book/_ext     # no Sphinx figure numbers: the book's numbers are the paper's
     build_record: book/_ext      # sources digest, commit, date and versions (book/reproduce.md)
     plain_docstrings: book/_ext  # a docstring's |x| is an absolute value, not a substitution
+    glossary_links: book/_ext    # each page links its first use of a glossary term (notation)
+    latex_equations: book/_ext   # the PDF: an equation's \tag (the paper's number) typesets
   config:
+    # The PDF (`make pdf`): Sphinx's LaTeX builder with xelatex (sphinx-jupyterbook-latex
+    # imposes it) and Debian's TeX Live. Text in GNU FreeFont (Sphinx's default for xelatex),
+    # code in DejaVu Sans Mono, which has the docstrings' ᵀ and ≈ that FreeMono lacks; math in
+    # Latin Modern Math (unicode-math). No index, as in the HTML, so no xindy. bbm.sty: see the
+    # file. tests/test_pdf.py checks the result.
+    latex_use_xindy: false
+    latex_additional_files: ["book/_ext/latex/bbm.sty"]
+    latex_elements:
+      printindex: ""
+      fontpkg: |
+        \setmainfont{FreeSerif}[Extension=.otf, UprightFont=*, ItalicFont=*Italic,
+          BoldFont=*Bold, BoldItalicFont=*BoldItalic]
+        \setsansfont{FreeSans}[Extension=.otf, UprightFont=*, ItalicFont=*Oblique,
+          BoldFont=*Bold, BoldItalicFont=*BoldOblique]
+        \setmonofont{DejaVu Sans Mono}[Scale=0.85]
     # Markdown that cells display (tables built with IPython's Markdown) is parsed as MyST, with
     # its tables and math; myst-nb's default, CommonMark, prints a table's pipes as text.
     nb_render_markdown_format: myst

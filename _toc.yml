@@ -13,4 +13,5 @@ chapters:
   - file: book/errata
   - file: book/reproduce
   - file: book/api
+  - file: book/notation
   - file: book/references
