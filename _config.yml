@@ -51,6 +51,7 @@ sphinx:
     plain_docstrings: book/_ext  # a docstring's |x| is an absolute value, not a substitution
     glossary_links: book/_ext    # each page links its first use of a glossary term (notation)
     latex_equations: book/_ext   # the PDF: an equation's \tag (the paper's number) typesets
+    search_text: book/_ext       # the search's index and summaries without the TeX of the math
   config:
     # The PDF (`make pdf`): Sphinx's LaTeX builder with xelatex (sphinx-jupyterbook-latex
     # imposes it) and Debian's TeX Live. Text in GNU FreeFont (Sphinx's default for xelatex),

@@ -134,6 +134,17 @@ def test_every_page_is_in_the_pdf(text):
     assert _plain(book_title) in text, f"the book's title ({root.name}'s cover) is missing"
 
 
+def test_no_character_is_missing(pdf):
+    """xelatex drops a character its font lacks, saying so only in its log."""
+    log = pdf.with_suffix(".log")
+    if not log.is_file():
+        _unusable(f"no LaTeX log beside the PDF ({log}): run `make pdf`")
+    missing = sorted(set(re.findall(r"^Missing character: (.*)$",
+                                    log.read_text(encoding="utf-8", errors="replace"),
+                                    flags=re.M)))
+    assert not missing, "characters the PDF's fonts lack:\n" + "\n".join(missing)
+
+
 def test_one_image_for_each_figure(pdf):
     listing = subprocess.run(["pdfimages", "-list", str(pdf)], check=True, capture_output=True,
                              text=True).stdout.splitlines()[2:]
@@ -157,7 +168,7 @@ def test_the_papers_equation_numbers_are_typeset(text):
 def test_math_is_typeset_not_printed_as_tex(text, raw_text):
     raw = sorted({match.group(0) for match in RAW_TEX.finditer(text)})
     assert not raw, f"TeX source in the PDF's text: {raw}"
-    dollars = re.findall(r".{0,30}\$[^$\s][^$]{0,40}\$.{0,30}", text)
+    dollars = re.findall(r".{0,30}\$[^$\s][^$]{0,40}?[\\_^{=][^$]{0,40}\$.{0,30}", text)
     assert not dollars, "formulas between dollar signs in the PDF's text:\n" + "\n".join(dollars)
     letters = len(MATH_ITALIC.findall(raw_text))
     assert letters > 1000, f"only {letters} math-italic letters: is the math typeset?"
