@@ -15,7 +15,13 @@
     Psi: "Ψ", Omega: "Ω", approx: "≈", sim: "∼", le: "≤", leq: "≤", ge: "≥", geq: "≥",
     ne: "≠", neq: "≠", pm: "±", times: "×", cdot: "·", infty: "∞", to: "→", propto: "∝",
     ll: "≪", gg: "≫", partial: "∂", sum: "Σ", int: "∫", sqrt: "√", lvert: "|", rvert: "|",
+    lesssim: "≲", gtrsim: "≳", equiv: "≡", in: "∈", langle: "⟨", rangle: "⟩", dots: "…",
+    ldots: "…", cdots: "⋯", quad: " ", qquad: " ", ell: "ℓ",
   };
+  for (const name of ["sin", "cos", "tan", "sinh", "cosh", "tanh", "exp", "ln", "log", "max",
+                      "min", "arg", "det", "asin"]) {
+    SYMBOLS[name] = ` ${name} `;
+  }
 
   const ACCENTS = { dot: "\u0307", ddot: "\u0308", hat: "\u0302", tilde: "\u0303" };
 
