@@ -24,6 +24,8 @@ bibtex_bibfiles:
   - book/references.bib
 
 html:
+  # No public repository is known (CITATION.cff and pyproject.toml name none): with one, add
+  # `repository: {url: ..., branch: main}` and turn the repository button on.
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
