@@ -44,6 +44,10 @@ Magnus integrator
 PAGE = """\
 # The WKB page
 
+| WKB in a table head | x |
+| --- | --- |
+| 1 | 2 |
+
 The WKB solution holds where the motion is adiabatic. A second WKB is plain text, and so is a
 second adiabatic.
 
@@ -126,6 +130,7 @@ def test_headings_math_code_links_and_captions_are_left_alone(built):
     # the first "WKB" of the body is the title's, which stays text
     title = re.search(r"<h1>(.*?)</h1>", body, flags=re.S).group(1)
     assert "glossary-link" not in title
+    assert "glossary-link" not in re.search(r"<thead>(.*?)</thead>", body, flags=re.S).group(1)
 
 
 def test_lowercase_acronym_and_part_of_a_word_are_not_terms(built):

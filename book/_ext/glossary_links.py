@@ -7,11 +7,11 @@ each term in the page's ordinary text and turns it into a link to the glossary e
 on whole words, ignores case except for a term written in capitals (WKB, ANCF), and accepts a
 plural ("large-argument forms" links "large-argument form").
 
-Not ordinary text, and never linked: headings (and rubrics), math, code and literal text,
-existing links and cross-references, figure captions and legends (what glue figures carry),
-code-cell outputs, API signatures, and the page that defines the terms. Each term is linked at
-most once per page; a text that already uses a term in a ``{term}`` role keeps that link and the
-term is not linked a second time.
+Not ordinary text, and never linked: headings (and rubrics, table heads), math, code and literal
+text, existing links and cross-references, figure captions and legends (what glue figures
+carry), code-cell outputs, API signatures, and the page that defines the terms. Each term is
+linked at most once per page; a page that already uses a term in a ``{term}`` role keeps that
+link and the term is not linked a second time.
 
 The LaTeX build is left alone: the PDF is one document, whose notation chapter the reader has.
 """
@@ -23,7 +23,7 @@ from sphinx import addnodes
 from sphinx.util.nodes import make_refnode
 
 SKIPPED = (
-    nodes.title, nodes.subtitle, nodes.rubric, nodes.caption, nodes.legend, nodes.term,
+    nodes.title, nodes.subtitle, nodes.rubric, nodes.caption, nodes.legend, nodes.term, nodes.thead,
     nodes.math, nodes.math_block, nodes.literal, nodes.literal_block, nodes.FixedTextElement,
     nodes.reference, nodes.target, nodes.raw, nodes.comment, nodes.image, nodes.citation,
     nodes.footnote, nodes.citation_reference, nodes.footnote_reference,
