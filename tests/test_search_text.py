@@ -6,6 +6,7 @@ the prose around the math is still found. The summaries' script (book/_static/se
 runs in the browser; its wiring is checked here (the built page loads it).
 """
 
+import importlib.util
 import json
 import re
 import subprocess
@@ -13,6 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from docutils import nodes
 
 ROOT = Path(__file__).resolve().parents[1]
 EXT = ROOT / "book" / "_ext"
@@ -61,3 +63,24 @@ def test_the_index_has_the_prose_and_not_the_tex(tmp_path):
     assert not TEX_WORDS & terms
     assert terms >= {"shape", "cantilev"}          # stemmed: "cantilever"
     assert re.search(r'<script src="_static/search_text\.js', html)
+
+
+def test_hidden_code_cells_are_left_out_and_shown_ones_kept():
+    """myst-nb's structure: a cell container tagged hide-input wraps its input in a node of its
+    own; a show-input cell holds it directly."""
+    spec = importlib.util.spec_from_file_location("search_text", EXT / "search_text.py")
+    ext = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ext)
+
+    def cell(tag, wrapped):
+        code = nodes.container(classes=["cell_input"])
+        inner = nodes.Element()
+        inner += code
+        outer = nodes.container(classes=["cell", tag])
+        outer += inner if wrapped else code
+        return code
+
+    assert ext._is_hidden_code(cell("tag_hide-input", wrapped=True))
+    assert ext._is_hidden_code(cell("tag_hide-cell", wrapped=False))
+    assert not ext._is_hidden_code(cell("tag_show-input", wrapped=False))
+    assert not ext._is_hidden_code(nodes.container(classes=["cell_output"]))
