@@ -8,8 +8,8 @@ BIN := $(VENV)/bin
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
-.PHONY: book test test-without-browser python chromium tex tex-packages lint unit notebooks book-from-outputs \
-	browser pdf portability benchmark validate clean
+.PHONY: book test test-without-browser python chromium tex tex-packages lint unit notebooks \
+	book-from-outputs browser pdf portability benchmark validate clean
 
 # Nothing here sets a BLAS variable: the pages and tests pass with any kernel and thread count
 # (make portability), and the package limits BLAS threads itself where that is faster.

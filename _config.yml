@@ -57,7 +57,7 @@ sphinx:
   config:
     # The PDF (`make pdf`): Sphinx's LaTeX builder with xelatex (sphinx-jupyterbook-latex
     # imposes it) and Debian's TeX Live. Text in GNU FreeFont (Sphinx's default for xelatex),
-    # code in DejaVu Sans Mono, which has the docstrings' ᵀ and ≈ that FreeMono lacks; math in
+    # code in DejaVu Sans Mono, which has the docstrings' ᵀ that FreeMono lacks; math in
     # Latin Modern Math (unicode-math). No index, as in the HTML, so no xindy. bbm.sty: see the
     # file. tests/test_pdf.py checks the result.
     latex_use_xindy: false
