@@ -606,8 +606,9 @@ def validity_figure(broken, fits, single, title="(a) exponential deployment (Fig
                       marker="osd"[i], markersize=4, markerfacecolor="none", color=colours[i],
                       label=f"mode {i + 1}, uncoupled Eq. {exact}")
     left.axvline(broken.length, color="0.3", linestyle=":", linewidth=1.0)
-    left.text(broken.length, 0.96, "$\\varepsilon_1 = 0.1$ ", fontsize=FONT, va="top",
-              ha="right", transform=left.get_xaxis_transform())
+    left.annotate("$\\varepsilon_1 = 0.1$", (broken.length, 0.96),
+                  xycoords=("data", "axes fraction"), xytext=(-3, 0), textcoords="offset points",
+                  fontsize=FONT, va="top", ha="right")
     left.set_xlabel("length L (m)")
     left.set_ylabel("departure $\\ln(a_i/a_i(0)) - \\ln(L/L_i)$")
     left.set_title(title, loc="left")
