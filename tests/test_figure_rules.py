@@ -3,6 +3,9 @@ glue_figure, install_figure_check) on figures made bad on purpose, one rule each
 one. The references are hand computations: a text of s pt in a figure W inches wide after tight
 cropping (plus 0.1 in of padding each side) shows at s·672/(72·W) px in the book's column."""
 
+import json
+from pathlib import Path
+
 import matplotlib
 import numpy as np
 import pytest
@@ -23,6 +26,8 @@ from appendage.figures import (
     install_figure_check,
     place_clear,
 )
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _figure(width=6.0, height=3.0, xlabel="time t (s)", ylabel="$u_n - u_{20}$ (m)"):
@@ -196,12 +201,14 @@ def test_glue_figure_checks_before_gluing(monkeypatch):
 def test_a_page_that_glues_a_bad_figure_fails_in_a_real_kernel():
     """What the book's execution and nbval do: a notebook run by nbclient. Importing
     appendage.figures installs the check; gluing a figure with a TeX-looking label then fails
-    the cell, and a good figure glues."""
+    the cell, and a good figure glues as a PNG (a ``detached_figure`` on a page that has drawn
+    nothing with pyplot: a bare matplotlib Figure there would glue as the text "<Figure ...>")."""
     nbformat = pytest.importorskip("nbformat")
     nbclient = pytest.importorskip("nbclient")
-    setup = ("from matplotlib.figure import Figure\nfrom myst_nb import glue\n"
+    setup = ("from myst_nb import glue\n"
              "import appendage.figures\n"
-             "def drawn(label):\n    fig = Figure(dpi=300)\n    ax = fig.subplots()\n"
+             "def drawn(label):\n    fig = appendage.figures.detached_figure(4, 3)\n"
+             "    ax = fig.subplots()\n"
              "    ax.plot([0, 1], [0, 1])\n    ax.set_xlabel('t (s)')\n"
              "    ax.set_ylabel(label)\n    return fig")
     cells = [setup, "glue('good', drawn('u (m)'), display=False)",
@@ -211,3 +218,19 @@ def test_a_page_that_glues_a_bad_figure_fails_in_a_real_kernel():
         nbclient.NotebookClient(nb, timeout=120, kernel_name="python3").execute()
     outputs = nb.cells[1].outputs
     assert [o["metadata"]["scrapbook"]["name"] for o in outputs] == ["good"], "it glued"
+    assert "application/papermill.record/image/png" in outputs[0]["data"], "as an image"
+
+
+def test_every_figure_the_pages_glue_is_an_image():
+    """The committed pages: a figure glued without its PNG (a Figure the inline backend did not
+    format) would show in the book as the text "<Figure size ...>"."""
+    bare = []
+    for page in sorted((ROOT / "book").glob("*.ipynb")):
+        for cell in json.loads(page.read_text())["cells"]:
+            for output in cell.get("outputs", []):
+                data = output.get("data", {})
+                text = "".join(data.get("application/papermill.record/text/plain", ""))
+                if text.startswith("<Figure size") and not any(k.endswith("image/png")
+                                                                for k in data):
+                    bare.append((page.name, output["metadata"]["scrapbook"]["name"]))
+    assert not bare, f"glued as text, not as an image: {bare}"

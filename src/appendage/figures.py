@@ -381,15 +381,23 @@ def _figure(width, height, **kwargs):
     return plt.subplots(figsize=(width, height), layout="constrained", dpi=DPI, **kwargs)
 
 
-def _unmanaged_figure(width, height, **kwargs):
-    """A figure and its axes already closed in pyplot: a notebook shows it only where it is glued
-    or displayed (never at the end of the cell), and nothing needs to close it. It keeps an Agg
-    canvas, so that it draws and saves as any figure does (pyplot's inline backend, whose PNG
-    formatter a notebook uses, is set up by the first pyplot figure)."""
-    fig, axes = _figure(width, height, **kwargs)
+def detached_figure(width, height):
+    """A constrained-layout figure of ``width`` × ``height`` inches outside pyplot's list: a
+    notebook shows it only where it is glued or displayed (never at the end of the cell), and
+    nothing needs to close it. It is made by pyplot and then closed, because pyplot's first figure
+    sets up the inline backend whose PNG formatter a notebook uses (a bare ``Figure`` on a page
+    that has drawn nothing else is glued as the text "<Figure ...>"); it keeps an Agg canvas, so
+    that it draws and saves as any figure does."""
+    fig = plt.figure(figsize=(width, height), layout="constrained", dpi=DPI)
     plt.close(fig)
     FigureCanvasAgg(fig)
-    return fig, axes
+    return fig
+
+
+def _unmanaged_figure(width, height, **kwargs):
+    """``detached_figure`` with its axes (``Figure.subplots``' keywords)."""
+    fig = detached_figure(width, height)
+    return fig, fig.subplots(**kwargs)
 
 
 def _book_style(draw):
@@ -741,9 +749,7 @@ def case_figure(comparison, zoom=None, title=None, floor=None, levels=(0.01, 0.1
     layout = [["a"] * max(1, len(windows))] + ([[f"z{k}" for k in range(len(windows))]]
                                                 if windows else []) + [["d"] * max(1, len(windows))]
     heights = [1.3] + ([0.9] if windows else []) + [1.0]
-    fig = Figure(figsize=(7.0, 6.6 + 2.6 * bool(windows) + 0.2 * len(curves)),
-                 layout="constrained", dpi=DPI)
-    FigureCanvasAgg(fig)
+    fig = detached_figure(7.0, 6.6 + 2.6 * bool(windows) + 0.2 * len(curves))
     axes = fig.subplot_mosaic(layout, height_ratios=heights)
     top, bottom = axes["a"], axes["d"]
     labels = {kind: _label(kind, comparison) for kind in ("numerical", "asymptotic", "bessel")}

@@ -11,12 +11,11 @@ asymptotic form. Its constants are fitted at t = 0, so mode i is off in phase by
 
 import matplotlib
 import numpy as np
-from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter
 from scipy.optimize import brentq
 
 from ..analytical import bessel_arguments
-from ..figures import CYCLE, DPI, STYLE, _length_ticks, place_clear
+from ..figures import CYCLE, STYLE, _length_ticks, detached_figure, place_clear
 from .closed_forms import uncoupled_equation
 
 
@@ -109,7 +108,7 @@ def arguments_figure(case, levels=(10.0, 1.0), labels=None, ylim=None, length_ti
     L = case.schedule.length(t)
     labels = labels or [f"mode {i + 1}: $z_{i + 1}$" for i in range(case.n)]
     with matplotlib.rc_context(STYLE):
-        fig = Figure(figsize=(7.0, 3.8), layout="constrained", dpi=DPI)
+        fig = detached_figure(7.0, 3.8)
         ax = fig.subplots()
         for i, (colour, style) in zip(range(case.n), CYCLE, strict=False):
             ax.semilogy(t, z[i], color=colour, linestyle=style, linewidth=1.4, label=labels[i])

@@ -17,11 +17,10 @@ from dataclasses import dataclass
 
 import matplotlib
 import numpy as np
-from matplotlib.figure import Figure
 
 from ..analytical import bessel_arguments, osculating_constants
 from ..envelopes import cycle_means
-from ..figures import CYCLE, DPI, STYLE
+from ..figures import CYCLE, STYLE, detached_figure
 from .large_argument import mark_time
 
 
@@ -107,7 +106,7 @@ def phase_figure(drift, envelope=None, mark=None):
     = (time in s, label) a dashed vertical line so labelled. Returns the matplotlib Figure (not
     pyplot's: a notebook shows it only where it is displayed or glued)."""
     with matplotlib.rc_context(STYLE):
-        fig = Figure(figsize=(7.0, 3.4), layout="constrained", dpi=DPI)
+        fig = detached_figure(7.0, 3.4)
         ax = fig.subplots()
         ax.plot(drift.t, drift.phase, color=CYCLE[0][0], linestyle=CYCLE[0][1], linewidth=0.6,
                 label=f"phase offset of mode {drift.mode}, numerical − exact Bessel")
