@@ -113,5 +113,5 @@ def loads_table(runs):
              number(x.energy_fit.exponent, 2), f"{x.growth('moment'):.3g}",
              number(x.moment_fit.exponent, 2)] for label, x in runs.items()]
     return markdown_table(["run", "L (m)", "tip amplitude (m)", "energy, end / start",
-                           "energy ∝ Lᵖ: p", "root moment, end / start", "moment ∝ Lᵖ: p"],
-                          rows)
+                           "energy ∝ $L^p$, p =", "root moment, end / start",
+                           "moment ∝ $L^p$, p ="], rows)

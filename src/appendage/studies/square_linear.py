@@ -179,7 +179,9 @@ READINGS = {
 """The readings of the printed Eq. 29, q̃(s) = q̃(0) exp(H s), that ``eq29_readings`` evaluates,
 each described in MyST Markdown with math (a table's cell): "origin", q̃(0) the state at s = 0
 (L = 1 m) carried back from the initial state, exact; "start", the initial state put at s = 0;
-"printed", the factors in the printed order, q̃ a row vector."""
+"printed", the factors in the printed order, q̃ a row vector.
+
+:meta hide-value:"""
 
 
 @dataclass(frozen=True)
