@@ -134,4 +134,6 @@ def test_study_fits_every_variant(monkeypatch):
     laws = switched_laws.study(runs)
     assert [c[1] for c in calls] == list(CASES["tether"])
     assert all(c[2] == "log times" and c[0] is CASES["tether"][c[1]] for c in calls)
-    assert laws["tether"]["paper"] == 1 and laws["tether"]["fullest"] == 4
+    # the fits are numbered in call order: the paper's first, "all" (every switch) last
+    assert list(CASES["tether"])[0] == "paper" and list(CASES["tether"])[-1] == "all"
+    assert laws["tether"]["paper"] == 1 and laws["tether"]["fullest"] == len(CASES["tether"])
