@@ -9,6 +9,11 @@ Richardson, 2 u_{h/2} - u_h and 2 u_{h/4} - u_{h/2}; their difference is the mes
 
     python validation/exudyn_deployment.py                   # every case and mesh -> the JSON file
     python validation/exudyn_deployment.py --case uniform --mesh 0 --output run.json   # one run
+    python validation/exudyn_deployment.py --tip-mass     # TIP_CASES with TIP_MASS at the tip
+
+With ``--tip-mass`` a point mass rides on the free end (``ObjectMassPoint2D`` on its own node,
+its x and y tied to the end node's by ``ObjectConnectorCoordinate``): the check of the tip
+body's terms, written to exudyn_tip_mass.json.
 
 See validation/README.md for the model, the initial condition and the run time.
 """
@@ -28,6 +33,7 @@ import appendage as ap
 
 HERE = Path(__file__).resolve().parent
 DATA_FILE = HERE / "exudyn_deployment.json"
+TIP_DATA_FILE = HERE / "exudyn_tip_mass.json"
 
 # The soft beam and its deployment from L0 to L_END.
 EI = 1.0                 # bending stiffness, N m²
@@ -44,6 +50,8 @@ STEP = 1e-3              # largest time step of generalized-α, s
 SPECTRAL_RADIUS = 0.8    # generalized-α ρ∞ (< 1 for index-3 constraints)
 NEWTON_TOLERANCE = 1e-6  # relative and absolute Newton tolerances (tip changes below 1e-7 of peak)
 OUTPUT_POINTS = 401      # output times per case, uniformly over [0, t_end]
+TIP_MASS = 1.0           # kg, the --tip-mass runs' point mass: M/(mL) = 0.5 at L0, 1/6 at L_END
+TIP_CASES = ("uniform", "exponential_0.05")
 
 
 def _schedules():
@@ -117,21 +125,24 @@ def initial_state(schedule, X):
     return coordinates, velocities
 
 
-def simulate(schedule, t_end, h):
+def simulate(schedule, t_end, h, tip_mass=0.0):
     """Tip deflection y(t) of the EXUDYN model at OUTPUT_POINTS times on [0, t_end], element
-    length ``h``. Returns (times, tip deflection, CPU seconds)."""
+    length ``h``, with a point mass ``tip_mass`` (kg) at the free end if it is not 0. Returns
+    (times, tip deflection, CPU seconds)."""
     import exudyn as exu
     from exudyn.itemInterface import (
         MarkerBodyCable2DCoordinates,
         MarkerBodyRigid,
         MarkerNodeCoordinate,
         NodeGenericData,
+        NodePoint2D,
         NodePoint2DSlope1,
         NodePointGround,
         ObjectANCFCable2D,
         ObjectConnectorCoordinate,
         ObjectGround,
         ObjectJointSliding2D,
+        ObjectMassPoint2D,
         SensorNode,
     )
 
@@ -178,6 +189,15 @@ def simulate(schedule, t_end, h):
         markerNumbers=[clamp, sliding[n_stowed]], slidingMarkerNumbers=sliding,
         slidingMarkerOffsets=[h * i for i in range(n_elements)], nodeNumber=data,
         useClassicalFormulation=True, constrainRotation=True))
+    if tip_mass:  # a point mass on its own node, its x and y tied to the free end's
+        body = mbs.AddNode(NodePoint2D(referenceCoordinates=[X[-1], 0],
+                                       initialCoordinates=list(coordinates[-1, :2]),
+                                       initialVelocities=list(velocities[-1, :2])))
+        mbs.AddObject(ObjectMassPoint2D(mass=tip_mass, nodeNumber=body))
+        for k in (0, 1):
+            mbs.AddObject(ObjectConnectorCoordinate(markerNumbers=[
+                mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nodes[-1], coordinate=k)),
+                mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=body, coordinate=k))]))
     tip = mbs.AddSensor(SensorNode(nodeNumber=nodes[-1], storeInternal=True,
                                    outputVariableType=exu.OutputVariableType.Position))
     mbs.Assemble()
@@ -226,8 +246,9 @@ def richardson(tips):
     return extrapolated, float(np.abs(extrapolated[1] - extrapolated[0]).max()), float(order)
 
 
-def parameters():
+def parameters(tip_mass):
     return {
+        "tip_mass_kg": tip_mass,
         "EI_N_m2": EI, "m_kg_per_m": M, "L0_m": L0, "L_end_m": L_END,
         "stowed_length_m": STOWED, "EA_N": EA, "axial_damping_N_s": AXIAL_DAMPING * EA,
         "amplitude_a": AMPLITUDE, "meshes_h_m": list(MESHES), "time_step_s": STEP,
@@ -262,7 +283,7 @@ INITIAL_CONDITION = {
 }
 
 
-def run(names, mesh_indices, output):
+def run(names, mesh_indices, output, tip_mass=0.0):
     wall = time.time()
     cases = {}
     for name in names:
@@ -272,7 +293,7 @@ def run(names, mesh_indices, output):
                  "length_m": None, "tip_deflection_m": {}, "cpu_s": {}}
         for k in mesh_indices:
             h = MESHES[k]
-            times, tip, cpu = simulate(schedule, t_end, h)
+            times, tip, cpu = simulate(schedule, t_end, h, tip_mass)
             entry["t_s"] = times.tolist()
             entry["length_m"] = schedule.length(times).tolist()
             entry["tip_deflection_m"][f"{h:g}"] = tip.tolist()
@@ -288,14 +309,17 @@ def run(names, mesh_indices, output):
             entry["observed_order"] = order
         cases[name] = entry
     record = {
-        "title": "EXUDYN check of the deploying cantilever: tip deflection on three meshes and "
-                 "its first-order extrapolation to zero element length",
+        "title": "EXUDYN check of the deploying cantilever" + (
+            f" with a {tip_mass:g} kg point mass at its tip" if tip_mass else "")
+                 + ": tip deflection on three meshes and its first-order extrapolation to zero "
+                   "element length",
         "command": " ".join(["python", "validation/exudyn_deployment.py", *sys.argv[1:]]),
         "date": datetime.date.today().isoformat(),
         "versions": versions(),
-        "complete": len(names) == len(SCHEDULES) and len(mesh_indices) == len(MESHES),
+        "complete": (set(names) == set(TIP_CASES if tip_mass else SCHEDULES)
+                     and len(mesh_indices) == len(MESHES)),
         "wall_time_s": round(time.time() - wall, 1),
-        "parameters": parameters(),
+        "parameters": parameters(tip_mass),
         "model": MODEL,
         "initial_condition": INITIAL_CONDITION,
         "extrapolation": "Richardson for first-order error: 2 u_{h/2} - u_h and 2 u_{h/4} - "
@@ -314,17 +338,21 @@ def main(argv=None):
     parser.add_argument("--mesh", type=int, choices=range(len(MESHES)), action="append",
                         help="run this mesh only, 0 = h = 1/16 m, 1 = h/2, 2 = h/4 (repeatable)")
     parser.add_argument("--coarse", action="store_true", help="the coarsest mesh only (--mesh 0)")
+    parser.add_argument("--tip-mass", action="store_true",
+                        help=f"a {TIP_MASS:g} kg point mass at the tip, the cases "
+                             f"{', '.join(TIP_CASES)} (default file {TIP_DATA_FILE.name})")
     parser.add_argument("--output", type=Path,
                         help=f"the JSON file to write (default {DATA_FILE.name}, only for a "
                              f"complete run)")
     args = parser.parse_args(argv)
-    names = args.case or list(SCHEDULES)
+    every, default = (TIP_CASES, TIP_DATA_FILE) if args.tip_mass else (SCHEDULES, DATA_FILE)
+    names = args.case or list(every)
     meshes = sorted(set(args.mesh or ([0] if args.coarse else range(len(MESHES)))))
-    complete = len(names) == len(SCHEDULES) and len(meshes) == len(MESHES)
+    complete = set(names) == set(every) and len(meshes) == len(MESHES)
     if args.output is None and not complete:
         parser.error("a partial run (--case, --mesh or --coarse) needs --output, so that it does "
-                     f"not overwrite {DATA_FILE.name}")
-    run(names, meshes, args.output or DATA_FILE)
+                     f"not overwrite {default.name}")
+    run(names, meshes, args.output or default, TIP_MASS if args.tip_mass else 0.0)
 
 
 if __name__ == "__main__":
