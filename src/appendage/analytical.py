@@ -199,6 +199,8 @@ class ClosedForm:
 def _constants(case):
     """(equation numbers, constants of the exact form) of ``case``, or a ValueError saying why it
     has none."""
+    if case.system.closed_form_obstacle:
+        raise ValueError(case.system.closed_form_obstacle)
     equations = case.system.closed_forms.get(type(case.schedule))
     if equations is None:
         laws = " or ".join(law.law for law in case.system.closed_forms)

@@ -1,11 +1,13 @@
 """A problem to solve (``Case``: appendage, length law, modal initial conditions) and its answer
 (``Solution``)."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
 from . import validation
+from .loads import root_loads
 from .schedules import Schedule
 from .systems import System
 
@@ -99,7 +101,11 @@ class Solution:
     form): ``method`` and ``rtol`` asked for; ``steps``, the accepted steps; ``evaluations``, how
     many times the coefficients (K, G) of Eq. 7 / Eq. 35 were evaluated (rejected steps
     included); ``status``, 0 if the integrator reached the last output time and -1 if it failed
-    (an ``IntegrationError`` then carries the solution up to there), and its ``message``."""
+    (an ``IntegrationError`` then carries the solution up to there), and its ``message``.
+
+    For a beam, the loads at its root by force summation, computed when first asked for:
+    ``root_moment`` (N m) and ``root_shear`` (N), and ``root_loads(way)`` for either way
+    (``appendage.loads``: conventions and formulas). They need the ``case`` (set by ``of``)."""
 
     t: np.ndarray
     f: np.ndarray
@@ -112,6 +118,7 @@ class Solution:
     steps: int | None = None
     status: int | None = None
     message: str | None = None
+    case: Case | None = field(default=None, repr=False)
 
     @property
     def success(self):
@@ -129,7 +136,32 @@ class Solution:
         validation.all_finite("fdot", fdot)
         length = case.schedule.length(t)
         deflection = case.system.displacement(f, length, case.system.observed_xi)
-        return cls(t=t, f=f, fdot=fdot, length=length, deflection=deflection, **diagnostics)
+        return cls(t=t, f=f, fdot=fdot, length=length, deflection=deflection, case=case,
+                   **diagnostics)
+
+    def root_loads(self, way="summation"):
+        """(M_root, V_root) in N m and N at each time of ``t``, by force summation
+        (``way="summation"``) or from the curvature EI u_yy, -EI u_yyy at the root
+        (``"curvature"``): ``loads.root_loads``. A ValueError unless the solution is of a beam
+        case."""
+        if self.case is None or self.case.system.kind != "beam":
+            raise ValueError("root loads are defined for the solution of a beam case "
+                             "(made by Solution.of)")
+        return root_loads(self.case, self.t, self.f, self.fdot, way)
+
+    @cached_property
+    def _summed(self):
+        return self.root_loads("summation")
+
+    @property
+    def root_moment(self):
+        """The bending moment at the root by force summation, EI u_yy(0, t) (N m), at ``t``."""
+        return self._summed[0]
+
+    @property
+    def root_shear(self):
+        """The shear at the root by force summation, -EI u_yyy(0, t) (N), at ``t``."""
+        return self._summed[1]
 
 
 class IntegrationError(RuntimeError):

@@ -1,5 +1,7 @@
-"""Galerkin matrices A and B of Eqs. 8a, 8b (beam) and 36a, 36b (tether) for any n ≤ 50, and the
-matrices of the axial force the systems' switches add to C (Eqs. 8c, 36c)."""
+"""Galerkin matrices A and B of Eqs. 8a, 8b (beam) and 36a, 36b (tether) for any n ≤ 50, the
+matrices of the axial force the systems' switches add to C (Eqs. 8c, 36c), the tip values of the
+cantilever shapes that a tip body adds to Eq. 7, and the integrals of the beam's inertia load that
+give its root loads."""
 
 from functools import cache, lru_cache
 
@@ -57,6 +59,23 @@ def _beam_axial(n):
 
 
 @cache
+def _beam_tip(n):
+    ends = np.array([[cantilever_shape(i, 1.0, d) for i in range(1, n + 1)] for d in (0, 1)])
+    dphi = _table(cantilever_shape, n, 1)
+    return ends[0], ends[1], _moment(dphi, dphi, 0)
+
+
+@cache
+def _beam_loads(n):
+    xi, w = _gauss()
+    phi, dphi, ddphi = (_table(cantilever_shape, n, k) for k in (0, 1, 2))
+    once = (1.0 - xi) * dphi - phi / 2.0
+    twice = (1.0 - xi) ** 2 * ddphi - 3.0 * (1.0 - xi) * dphi + 0.75 * phi
+    operators = np.stack([phi, once, twice])
+    return np.stack([operators @ w, operators @ (w * xi)])
+
+
+@cache
 def _tether_tension(n):
     dphi = _table(string_shape, n, 1)
     E = _moment(dphi, dphi, 1)
@@ -104,3 +123,27 @@ def tether_tension_matrices(n):
     """
     n = validation.count("n", n, MAX_MODES)
     return tuple(M.copy() for M in _tether_tension(n))
+
+
+def beam_tip_terms(n):
+    """(b, c, S) for the first ``n`` cantilever shapes: b_i = φ̂_i(1) (±2), c_i = φ̂_i'(1), shape
+    (n,) each, and S_ij = ∫ φ̂_i' φ̂_j' dξ (n × n, symmetric, positive definite); dimensionless.
+
+    A tip body enters Eq. 7 through them (``Beam.tip_terms``): its displacement is
+    u(L) = L^(-1/2) b·f, its rotation u_y(L) = L^(-3/2) c·f, and a uniform axial force N0 adds
+    (N0 / m L²) S f to it (½ ∫ N0 u_y² dy = ½ (N0 / L²) f·S f)."""
+    n = validation.count("n", n, MAX_MODES)
+    return tuple(M.copy() for M in _beam_tip(n))
+
+
+def beam_load_integrals(n):
+    """The integrals of the inertia load of a deploying beam, shape (2, 3, n): entry [w, k, i] is
+    ∫_0^1 ξ^w 𝒦_k φ̂_i dξ, with 𝒦_0 φ = φ, 𝒦_1 φ = (1-ξ) φ' - φ/2 and
+    𝒦_2 φ = (1-ξ)² φ'' - 3(1-ξ) φ' + ¾ φ; dimensionless.
+
+    The material points move axially at L̇ (Eq. 2), so their transverse acceleration is
+    D²u = L^(-1/2) Σ_i [f̈_i φ̂_i + (2 (L̇/L) ḟ_i + (L̈/L) f_i) 𝒦_1 φ̂_i + (L̇/L)² f_i 𝒦_2 φ̂_i]
+    (D = ∂_t + L̇ ∂_y; the model page derives it); w = 0 gives its resultant, w = 1 its moment
+    about the root (``loads.root_loads``)."""
+    n = validation.count("n", n, MAX_MODES)
+    return _beam_loads(n).copy()

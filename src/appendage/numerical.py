@@ -160,6 +160,8 @@ def square_exact(case, t):
     """
     if not isinstance(case.system, Beam) or not isinstance(case.schedule, SquareLinear):
         raise ValueError("square_exact needs a Beam case with a SquareLinear schedule (Eq. 23)")
+    if case.system.closed_form_obstacle:
+        raise ValueError(case.system.closed_form_obstacle)
     t = case.times(t)
     f0, fdot0 = case.initial_state()
     n, c, L0 = case.n, case.schedule.c, case.schedule.L0

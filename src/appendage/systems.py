@@ -5,9 +5,16 @@ from dataclasses import dataclass
 from typing import ClassVar, Protocol, runtime_checkable
 
 import numpy as np
+from scipy.linalg import eigh, solve
 
 from . import validation
-from .matrices import beam_axial_matrix, beam_matrices, tether_matrices, tether_tension_matrices
+from .matrices import (
+    beam_axial_matrix,
+    beam_matrices,
+    beam_tip_terms,
+    tether_matrices,
+    tether_tension_matrices,
+)
 from .schedules import Exponential, SquareLinear, Uniform
 from .shapes import cantilever_roots, cantilever_shape, string_shape
 
@@ -28,7 +35,7 @@ class System(Protocol):
 
     Behaviour: ``matrices(n)``, ``stiffness_law(n)``, ``stiffness(L, n)``,
     ``coefficients(n, schedule)``, ``axial_force_terms(n)``, ``shape(i, xi, derivative)``,
-    ``displacement(f, L, xi)``, ``is_paper_model``."""
+    ``displacement(f, L, xi)``, ``is_paper_model``, ``closed_form_obstacle``."""
 
     kind: ClassVar[str]
     parameters: ClassVar[dict]
@@ -45,6 +52,11 @@ class System(Protocol):
     @property
     def is_paper_model(self) -> bool:
         """True if every switch is off (the paper's equations as printed)."""
+
+    @property
+    def closed_form_obstacle(self) -> str:
+        """Why the uncoupled closed forms of ``closed_forms`` do not hold for this system (its
+        parameters add terms they lack), or "" if they may."""
 
     def matrices(self, n):
         """(A, B) of the Galerkin equations for ``n`` modes: dimensionless n × n arrays."""
@@ -113,11 +125,19 @@ class Beam:
 
     ``axial_inertia=True`` keeps v of Eq. 1 in the kinetic energy (Eq. 3) at quadratic order: the
     axial force N(y) = -m L̈ (L - y) that accelerating the deployed beam needs (``axial_force``).
+
+    A tip body of mass ``tip_mass`` (M, kg) and rotary inertia ``tip_inertia`` (J, kg m², about
+    the tip) rides on the tip y = L(t) (``tip_terms``); the cantilever shapes of Eq. 6a stay the
+    admissible functions of Eq. 5a. ``damping_ratio`` ζ ∈ [0, 1) damps each frozen mode at its
+    instantaneous frequency (``damping``). All three 0: Eq. 7 as before, the same arithmetic.
     """
 
     EI: float
     m: float
     axial_inertia: bool = False
+    tip_mass: float = 0.0
+    tip_inertia: float = 0.0
+    damping_ratio: float = 0.0
 
     kind: ClassVar[str] = "beam"
 
@@ -151,11 +171,71 @@ class Beam:
         object.__setattr__(self, "EI", validation.positive("EI", self.EI))
         object.__setattr__(self, "m", validation.positive("m", self.m))
         object.__setattr__(self, "axial_inertia", _switch("axial_inertia", self.axial_inertia))
+        object.__setattr__(self, "tip_mass", validation.nonnegative("tip_mass", self.tip_mass))
+        object.__setattr__(self, "tip_inertia",
+                           validation.nonnegative("tip_inertia", self.tip_inertia))
+        object.__setattr__(self, "damping_ratio",
+                           validation.fraction("damping_ratio", self.damping_ratio))
 
     @property
     def is_paper_model(self):
-        """True if every switch is off (Eq. 7 as printed)."""
-        return not self.axial_inertia
+        """True if every switch is off and there is neither tip body nor damping (Eq. 7 as
+        printed)."""
+        return not (self.axial_inertia or self.has_tip_body or self.damping_ratio)
+
+    @property
+    def closed_form_obstacle(self):
+        """Why the paper's uncoupled closed forms do not hold for this beam ("" if they may):
+        a tip body or damping adds terms to Eq. 7 that they lack."""
+        kept = [name for name in ("tip_mass", "tip_inertia", "damping_ratio")
+                if getattr(self, name)]
+        if not kept:
+            return ""
+        return (f"the paper's closed forms have no {', '.join(kept)} (nonzero here); "
+                f"use integrate")
+
+    @property
+    def has_tip_body(self):
+        """True if the tip carries a mass or a rotary inertia."""
+        return self.tip_mass > 0 or self.tip_inertia > 0
+
+    def tip_terms(self, n, L):
+        """(𝕄, Γ, H, W, S) that a tip body adds to Eq. 7 at length ``L`` (m), n × n each:
+
+            (I + 𝕄) f̈ + (L̇/L)(2A - Γ) ḟ + [(L̈/L)(A - H) - (L̇/L)² (B - W) + Λ] f = 0,
+
+        with μ = M/(mL), κ = J/(mL³), P = b bᵀ, Q = c cᵀ (b, c, S of ``beam_tip_terms``):
+        𝕄 = μP + κQ, Γ = μP + 3κQ, H = μP/2 + 3κQ/2, W = 3μP/4 + 15κQ/4. Derivation (SymPy,
+        ``studies.tip_body.lagrange_residual``): the body's kinetic energy
+        ½ M [d/dt u(L(t), t)]² + ½ J [d/dt u_y(L(t), t)]², u(L) = L^(-1/2) b·f and
+        u_y(L) = L^(-3/2) c·f by Eqs. 5a, 6a, put into Lagrange's equations; Γ is not skew: the
+        body's share of the inertia falls as L grows. With ``axial_inertia`` the body's axial
+        force -M L̈ adds μ S to H (S is the fifth array; zero without the switch). Dimensionless."""
+        b, c, S = beam_tip_terms(n)
+        mu, kappa = self.tip_mass / (self.m * L), self.tip_inertia / (self.m * L**3)
+        P, Q = mu * np.outer(b, b), kappa * np.outer(c, c)
+        axial = mu * S if self.axial_inertia else np.zeros((n, n))
+        return P + Q, P + 3.0 * Q, P / 2.0 + 1.5 * Q, 0.75 * P + 3.75 * Q, axial
+
+    def damping(self, L, n):
+        """The matrix D(L) that ``damping_ratio`` ζ adds to Eq. 7, D ḟ on its left (1/s, n × n):
+        2ζ diag(ω_i), ω_i = √k_i / L² (Eq. 8c), without a tip body; with one, the modal damping
+        of the frozen-length system, (I + 𝕄) V diag(2ζω_i) Vᵀ (I + 𝕄), where Λ V =
+        (I + 𝕄) V diag(ω_i²), Vᵀ (I + 𝕄) V = I, so that each frozen mode i gains 2ζω_i times its
+        velocity. Zero for ζ = 0."""
+        zeta = self.damping_ratio
+        if not self.has_tip_body:
+            return np.diag(2.0 * zeta * np.sqrt(self.stiffness(L, n)))
+        omega, V = self.frozen_modes(L, n)
+        modal = (np.eye(n) + self.tip_terms(n, L)[0]) @ V
+        return (modal * (2.0 * zeta * omega)) @ modal.T
+
+    def frozen_modes(self, L, n):
+        """(ω, V): the frequencies (rad/s, ascending, shape (n,)) and modal vectors (n × n,
+        Vᵀ (I + 𝕄) V = I) of Eq. 7 at the frozen length ``L`` (m) with ``n`` shapes:
+        Λ V = (I + 𝕄) V diag(ω²), 𝕄 of ``tip_terms`` (zero without a tip body)."""
+        omega2, V = eigh(np.diag(self.stiffness(L, n)), np.eye(n) + self.tip_terms(n, L)[0])
+        return np.sqrt(omega2), V
 
     def matrices(self, n):
         """(A, B) of Eqs. 8a, 8b: dimensionless n × n arrays."""
@@ -169,15 +249,38 @@ class Beam:
         return E, np.zeros(n), np.zeros((n, n))
 
     def axial_force(self, L, xi, acceleration):
-        """N(ξL) (N, tension > 0) for length ``L`` and L̈ = ``acceleration``: -m L̈ L (1 - ξ) with
-        ``axial_inertia`` (compression near the root while the deployment accelerates), else 0."""
+        """N(ξL) (N, tension > 0) for length ``L`` and L̈ = ``acceleration``: -(m L (1 - ξ) + M) L̈
+        with ``axial_inertia`` (compression while the deployment accelerates; M = ``tip_mass``),
+        else 0."""
         scale = -self.m * acceleration if self.axial_inertia else 0.0
-        return scale * np.asarray(L, dtype=float) * (1.0 - np.asarray(xi, dtype=float))
+        force = scale * np.asarray(L, dtype=float) * (1.0 - np.asarray(xi, dtype=float))
+        if self.axial_inertia and self.tip_mass:
+            force = force - self.tip_mass * acceleration
+        return force
 
     def coefficients(self, n, schedule):
         """The function t -> (K, G) of f̈ = K f + G ḟ (Eq. 7) for ``n`` modes under ``schedule``:
-        n × n arrays, K in 1/s², G in 1/s."""
-        return _coefficients(self, n, schedule)
+        n × n arrays, K in 1/s², G in 1/s. With a tip body or damping, Eq. 7 with
+        ``tip_terms`` and ``damping`` solved for f̈; without, the arithmetic of Eq. 7 as it was."""
+        if not (self.has_tip_body or self.damping_ratio):
+            return _coefficients(self, n, schedule)
+        A, B = self.matrices(n)
+        E, _, _ = self.axial_force_terms(n)
+        k, p = self.stiffness_law(n)
+        eye = np.eye(n)
+
+        def coefficients(time):
+            L, rate, accel = schedule.relative_rates(time)
+            mass, Gamma, H, W, axial = self.tip_terms(n, L)
+            stiffness = accel * (A - E - H - axial) - rate**2 * (B - W) + np.diag(k / L**p)
+            velocity = rate * (2.0 * A - Gamma)
+            if self.damping_ratio:
+                velocity = velocity + self.damping(L, n)
+            K, G = np.split(solve(eye + mass, np.hstack([stiffness, velocity]),
+                                  assume_a="pos"), 2, axis=1)
+            return -K, -G
+
+        return coefficients
 
     def stiffness_law(self, n):
         """(k, p) with the diagonal of C = Λ (Eq. 8c) equal to k / L^p: k_i = EI λ_i⁴ / m, p = 4
@@ -263,6 +366,9 @@ class Tether:
     def is_paper_model(self):
         """True if every switch is off (Eq. 35 with the uniform T of Eq. 40a)."""
         return not (self.tether_weight or self.axial_inertia or self.orbit_stiffness)
+
+    closed_form_obstacle: ClassVar[str] = ""
+    """The closed forms of Eq. 41 may hold whatever the switches (they say where they do not)."""
 
     def matrices(self, n):
         """(A, B) of Eqs. 36a, 36b: dimensionless n × n arrays."""

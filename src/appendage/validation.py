@@ -79,3 +79,23 @@ def all_finite(name, array):
     if not np.all(np.isfinite(array)):
         raise FloatingPointError(f"{name} has non-finite values; the computation broke down")
     return array
+
+
+def nonnegative(name, value):
+    """Return ``value`` as a float, or raise unless it is a finite number ≥ 0."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number >= 0, got {value!r}")
+    value = float(value)
+    if not (np.isfinite(value) and value >= 0):
+        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+    return value
+
+
+def fraction(name, value):
+    """Return ``value`` as a float, or raise unless it is a real number in [0, 1)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number in [0, 1), got {value!r}")
+    value = float(value)
+    if not 0 <= value < 1:
+        raise ValueError(f"{name} must be a real number in [0, 1), got {value!r}")
+    return value

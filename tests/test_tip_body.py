@@ -1,0 +1,186 @@
+"""A body on the tip of the beam (``Beam(tip_mass, tip_inertia)``): its parameters, the defaults'
+arithmetic, the terms of Eq. 7 (SymPy), the frozen frequencies against the clamped beam's
+frequency equation (mpmath) and a published table, and the time-varying terms against the
+adiabatic invariant of a slow deployment."""
+
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+import pytest
+
+import appendage as ap
+from appendage.schedules import Schedule
+from appendage.studies import tip_body
+
+BEAM = ap.paper_case("uniform").system
+
+
+@dataclass(frozen=True)
+class Fixed(Schedule):
+    """A constant length L0 (m): L̇ = L̈ = 0 (not a deployment; only for tests at rest)."""
+
+    L0: float
+    law = "fixed"
+    constant = "L0"
+
+    def _length(self, t):
+        return np.full_like(np.asarray(t, dtype=float), self.L0)
+
+    def _rate(self, t):
+        return np.zeros_like(np.asarray(t, dtype=float))
+
+    def _acceleration(self, t):
+        return np.zeros_like(np.asarray(t, dtype=float))
+
+
+@pytest.mark.parametrize("name", ["tip_mass", "tip_inertia"])
+@pytest.mark.parametrize("value", [-1.0, float("inf"), float("nan"), True, "1"])
+def test_tip_body_parameters_are_checked(name, value):
+    """A negative, non-finite or non-numeric tip_mass or tip_inertia is refused, naming it and
+    the range allowed."""
+    with pytest.raises(ValueError, match=rf"{name} must be a (finite|real) number >= 0"):
+        ap.Beam(1.0, 1.0, **{name: value})
+
+
+def test_defaults_keep_the_old_arithmetic():
+    """Reference: Eq. 7's coefficients as the paper's model computed them before the tip body
+    (K = (L̇/L)² B - (L̈/L) A - Λ, G = -2 (L̇/L) A), written out here: bit for bit equal with the
+    new parameters at 0, and so is a solution."""
+    explicit = ap.Beam(BEAM.EI, BEAM.m, tip_mass=0, tip_inertia=0.0, damping_ratio=0)
+    assert explicit.is_paper_model and not explicit.has_tip_body
+    case = ap.paper_case("exponential")
+    n = 5
+    A, B = ap.beam_matrices(n)
+    k = BEAM.EI * ap.cantilever_roots(n) ** 4 / BEAM.m
+    coefficients = explicit.coefficients(n, case.schedule)
+    for time in (0.0, 17.3, 590.0):
+        L, rate, accel = case.schedule.relative_rates(time)
+        K, G = coefficients(time)
+        assert np.array_equal(K, rate**2 * B - accel * A - np.diag(k / L**4))
+        assert np.array_equal(G, -2.0 * rate * A)
+    t = np.linspace(0.0, 0.5, 5)
+    old = ap.integrate(case, t, method="DOP853")
+    new = ap.integrate(ap.Case(explicit, case.schedule, case.f0, case.fdot0, case.t_end), t,
+                       method="DOP853")
+    assert np.array_equal(old.f, new.f) and np.array_equal(old.deflection, new.deflection)
+
+
+@pytest.mark.parametrize("axial_inertia", [False, True])
+def test_tip_terms_solve_lagranges_equations(axial_inertia):
+    """Reference: Lagrange's equations of the body's kinetic energy (and of its axial force's
+    work), derived by SymPy for two modes with general tip values: the claimed matrices of
+    ``Beam.tip_terms`` leave no residual."""
+    residual = tip_body.lagrange_residual(axial_inertia)
+    assert all(entry == 0 for entry in residual)
+
+
+def textbook_root(mu, start):
+    """The first root of 1 + cos λ cosh λ + μλ (cos λ sinh λ - sin λ cosh λ) = 0 (a clamped beam
+    with a tip mass), by mpmath.findroot from ``start``."""
+    with mpmath.workdps(30):
+        return float(mpmath.findroot(
+            lambda x: 1 + mpmath.cos(x) * mpmath.cosh(x)
+            + mu * x * (mpmath.cos(x) * mpmath.sinh(x) - mpmath.sin(x) * mpmath.cosh(x)),
+            start))
+
+
+@pytest.mark.parametrize(("mu", "published"), [(0.5, 1.4200), (1.0, 1.2479)])
+def test_determinant_matches_the_tip_mass_equation_and_blevins(mu, published):
+    """References: the textbook frequency equation of a clamped beam with a tip mass (solved by
+    mpmath.findroot here) to 1e-12, and Blevins' table of λ_1 (4 decimals)."""
+    root = tip_body.frequency_roots(mu)[0]
+    assert abs(root - textbook_root(mu, 1.3)) < 1e-12
+    assert abs(root - published) < 5e-5
+
+
+def test_determinant_without_a_body_is_eq_6c():
+    """Reference: the cantilever roots of Eq. 6c (shapes.cantilever_roots) to 1e-12."""
+    assert np.allclose(tip_body.frequency_roots(0.0, 0.0, 3), ap.cantilever_roots(3),
+                       rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize(("mu", "kappa", "error"), [(1.0, 0.0, 2e-6), (0.5, 0.0, 2e-6),
+                                                    (1.0, 0.1, 5e-4)])
+def test_galerkin_frequencies_approach_the_exact_ones_from_above(mu, kappa, error):
+    """Reference: ``frequency_roots`` (mpmath) of the body's boundary conditions, φ''' = -μλ⁴φ,
+    φ'' = +κλ⁴φ'. With 20 shapes ω_1 is above it (Rayleigh-Ritz) by less than ``error``
+    (measured 1.7e-6, 1.0e-6 and 3.8e-4). With the opposite sign of the moment condition the
+    root (1.3047 for κ = 0.1) would lie above the Galerkin upper bound: that sign is wrong."""
+    exact = tip_body.frequency_roots(mu, kappa)[0] ** 2
+    galerkin = tip_body.galerkin_roots(mu, kappa, 20)[0] ** 2
+    assert 0 < galerkin / exact - 1 < error
+    if kappa:
+        assert tip_body.frequency_roots(mu, -kappa)[0] ** 2 > galerkin
+
+
+def test_convergence_in_n_with_a_tip_mass():
+    """Reference: ``frequency_roots`` (mpmath). The bare cantilever shapes miss the natural
+    conditions with a body on the tip: ω_1 of μ = 1 needs 3 shapes for 1e-3 and 24 for 1e-6
+    (measured); with κ = 0.1 as well, 9 for 1e-3 and more than 50 for 1e-6 (1.4e-4 at n = 50)."""
+    mass = tip_body.convergence(1.0)
+    assert mass.needed == {1e-3: 3, 1e-6: 24}
+    both = tip_body.convergence(1.0, 0.1)
+    assert both.needed == {1e-3: 9, 1e-6: None}
+    assert 1e-4 < both.errors[-1] < 2e-4
+
+
+def test_fixed_length_motion_has_the_frozen_frequency():
+    """Reference: λ_1 of the frequency equation (mpmath). A fixed-length run (DOP853) started in
+    the first Galerkin mode of 3 shapes oscillates at ω_1 = λ_1² (EI/mL⁴)^(1/2) within that
+    Galerkin error (4.7e-4 for μ = 1): its period from the zero crossings of the tip
+    deflection agrees to 6e-4."""
+    L, mu, n = 3.0, 1.0, 3
+    beam = ap.Beam(BEAM.EI, BEAM.m, tip_mass=mu * BEAM.m * L)
+    _, V = beam.frozen_modes(L, n)
+    omega = tip_body.frequency_roots(mu)[0] ** 2 * np.sqrt(beam.EI / (beam.m * L**4))
+    t_end = 20 * 2 * np.pi / omega
+    case = ap.Case(beam, Fixed(L), V[:, 0] * 1e-2, np.zeros(n), t_end)
+    t = np.linspace(0.0, t_end, 4001)
+    u = ap.integrate(case, t, method="DOP853", rtol=1e-11).deflection
+    down = np.flatnonzero((u[:-1] > 0) & (u[1:] <= 0))
+    crossings = t[down] - u[down] * (t[down + 1] - t[down]) / (u[down + 1] - u[down])
+    ratio = np.diff(crossings).mean() * omega / (2 * np.pi)
+    assert 0 < 1 - ratio < 6e-4
+
+
+def action(beam, t, solution, mode=0):
+    """E_i/ω_i of frozen mode ``mode`` at each time: q = Vᵀ(I + 𝕄) f, q̇ = Vᵀ(I + 𝕄) ḟ."""
+    out = []
+    for k, L in enumerate(solution.length):
+        omega, V = beam.frozen_modes(L, len(solution.f))
+        mass = np.eye(len(V)) + beam.tip_terms(len(V), L)[0]
+        q, qdot = (V.T @ mass @ x[:, k] for x in (solution.f, solution.fdot))
+        out.append((qdot[mode] ** 2 + omega[mode] ** 2 * q[mode] ** 2) / (2 * omega[mode]))
+    return np.array(out)
+
+
+def test_slow_deployment_keeps_the_adiabatic_invariant():
+    """Reference: the adiabatic invariant E_1/ω_1 of a slowly varying oscillator. A unit beam
+    with a tip mass M = m L0 (μ from 1 to 1/2) deployed from 1 to 2 m at 4 mm/s (L̇/L below
+    4e-3 of ω_1) keeps it to 1e-2 (measured 4.6e-3 with the Magnus integrator and with DOP853);
+    dropping the body's non-skew Γ from Eq. 7 changes it by 40 % (measured once, not tested)."""
+    beam = ap.Beam(1.0, 1.0, tip_mass=1.0)
+    n = 4
+    _, V = beam.frozen_modes(1.0, n)
+    case = ap.Case(beam, ap.Uniform(1.0, 4e-3), V[:, 0] * 1e-2, np.zeros(n), 250.0)
+    t = np.linspace(0.0, 250.0, 201)
+    J = action(beam, t, ap.integrate(case, t, method="magnus", rtol=1e-9))
+    assert np.abs(J / J[0] - 1).max() < 1e-2
+
+
+@pytest.mark.parametrize("extra", [{"tip_mass": 1.0}, {"tip_inertia": 1.0},
+                                   {"damping_ratio": 0.1}])
+def test_closed_forms_refuse_a_tip_body_or_damping(extra):
+    """The paper's closed forms (Eqs. 15-32) lack these terms: ``closed_form`` says so, naming
+    the parameter, and ``uncoupled`` and ``square_exact`` refuse."""
+    for name in ("uniform", "square"):
+        case = ap.paper_case(name)
+        case = ap.Case(ap.Beam(BEAM.EI, BEAM.m, **extra), case.schedule, case.f0, case.fdot0,
+                       case.t_end)
+        found = ap.closed_form(case)
+        assert not found.available and next(iter(extra)) in found.reason
+        with pytest.raises(ValueError, match=next(iter(extra))):
+            ap.uncoupled(case, [0.0, 1.0])
+    with pytest.raises(ValueError, match=next(iter(extra))):
+        ap.square_exact(case, [0.0, 1.0])
