@@ -1,9 +1,11 @@
 """What the tests share: independent mpmath references (cantilever roots of Eq. 6c and shape
 functions of Eqs. 6a, 6b in the textbook cosh/sinh form and 34b, written without using the
-package; ``quad``), the relative error the solver tests measure, and the cases with a closed form.
+package; ``quad``), the relative error the solver tests measure, the cases with a closed form, a
+fixed-length schedule (``Fixed``) and the adiabatic invariant of a beam's mode (``action``).
 Fixtures are found by name; the plain helpers are imported (``from conftest import quad``)."""
 
 import math
+from dataclasses import dataclass
 from functools import cache
 
 import mpmath
@@ -11,6 +13,7 @@ import numpy as np
 import pytest
 
 import appendage as ap
+from appendage.schedules import Schedule
 
 
 def quad(integrand):
@@ -102,3 +105,33 @@ def mp_cantilever():
 def mp_string():
     """φ_i^(k)(ξ) of Eq. 34b in mpmath."""
     return _mp_string
+
+
+@dataclass(frozen=True)
+class Fixed(Schedule):
+    """A constant length L0 (m): L̇ = L̈ = 0 (not a deployment; only for tests at rest)."""
+
+    L0: float
+    law = "fixed"
+    constant = "L0"
+
+    def _length(self, t):
+        return np.full_like(np.asarray(t, dtype=float), self.L0)
+
+    def _rate(self, t):
+        return np.zeros_like(np.asarray(t, dtype=float))
+
+    def _acceleration(self, t):
+        return np.zeros_like(np.asarray(t, dtype=float))
+
+
+def action(beam, solution, mode=0):
+    """E_i/ω_i of the frozen mode ``mode`` of ``beam`` at each time of ``solution`` (the adiabatic
+    invariant): q = Vᵀ(I + 𝕄) f, q̇ = Vᵀ(I + 𝕄) ḟ with V, ω of ``Beam.frozen_modes``."""
+    out = []
+    for k, L in enumerate(solution.length):
+        omega, V = beam.frozen_modes(L, len(solution.f))
+        mass = np.eye(len(V)) + beam.tip_terms(len(V), L)[0]
+        q, qdot = (V.T @ mass @ x[:, k] for x in (solution.f, solution.fdot))
+        out.append((qdot[mode] ** 2 + omega[mode] ** 2 * q[mode] ** 2) / (2 * omega[mode]))
+    return np.array(out)

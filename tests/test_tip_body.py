@@ -3,35 +3,15 @@ arithmetic, the terms of Eq. 7 (SymPy), the frozen frequencies against the clamp
 frequency equation (mpmath) and a published table, and the time-varying terms against the
 adiabatic invariant of a slow deployment."""
 
-from dataclasses import dataclass
-
 import mpmath
 import numpy as np
 import pytest
 
 import appendage as ap
-from appendage.schedules import Schedule
 from appendage.studies import tip_body
+from conftest import Fixed, action
 
 BEAM = ap.paper_case("uniform").system
-
-
-@dataclass(frozen=True)
-class Fixed(Schedule):
-    """A constant length L0 (m): L̇ = L̈ = 0 (not a deployment; only for tests at rest)."""
-
-    L0: float
-    law = "fixed"
-    constant = "L0"
-
-    def _length(self, t):
-        return np.full_like(np.asarray(t, dtype=float), self.L0)
-
-    def _rate(self, t):
-        return np.zeros_like(np.asarray(t, dtype=float))
-
-    def _acceleration(self, t):
-        return np.zeros_like(np.asarray(t, dtype=float))
 
 
 @pytest.mark.parametrize("name", ["tip_mass", "tip_inertia"])
@@ -144,17 +124,6 @@ def test_fixed_length_motion_has_the_frozen_frequency():
     assert 0 < 1 - ratio < 6e-4
 
 
-def action(beam, t, solution, mode=0):
-    """E_i/ω_i of frozen mode ``mode`` at each time: q = Vᵀ(I + 𝕄) f, q̇ = Vᵀ(I + 𝕄) ḟ."""
-    out = []
-    for k, L in enumerate(solution.length):
-        omega, V = beam.frozen_modes(L, len(solution.f))
-        mass = np.eye(len(V)) + beam.tip_terms(len(V), L)[0]
-        q, qdot = (V.T @ mass @ x[:, k] for x in (solution.f, solution.fdot))
-        out.append((qdot[mode] ** 2 + omega[mode] ** 2 * q[mode] ** 2) / (2 * omega[mode]))
-    return np.array(out)
-
-
 def test_slow_deployment_keeps_the_adiabatic_invariant():
     """Reference: the adiabatic invariant E_1/ω_1 of a slowly varying oscillator. A unit beam
     with a tip mass M = m L0 (μ from 1 to 1/2) deployed from 1 to 2 m at 4 mm/s (L̇/L below
@@ -165,7 +134,7 @@ def test_slow_deployment_keeps_the_adiabatic_invariant():
     _, V = beam.frozen_modes(1.0, n)
     case = ap.Case(beam, ap.Uniform(1.0, 4e-3), V[:, 0] * 1e-2, np.zeros(n), 250.0)
     t = np.linspace(0.0, 250.0, 201)
-    J = action(beam, t, ap.integrate(case, t, method="magnus", rtol=1e-9))
+    J = action(beam, ap.integrate(case, t, method="magnus", rtol=1e-9))
     assert np.abs(J / J[0] - 1).max() < 1e-2
 
 
