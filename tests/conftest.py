@@ -1,7 +1,8 @@
 """What the tests share: independent mpmath references (cantilever roots of Eq. 6c and shape
 functions of Eqs. 6a, 6b in the textbook cosh/sinh form and 34b, written without using the
 package; ``quad``), the relative error the solver tests measure, the cases with a closed form, a
-fixed-length schedule (``Fixed``) and the adiabatic invariant of a beam's mode (``action``).
+fixed-length schedule (``Fixed``), the adiabatic invariant of a beam's mode (``action``) and
+refined peaks of a sampled signal (``peaks``).
 Fixtures are found by name; the plain helpers are imported (``from conftest import quad``)."""
 
 import math
@@ -135,3 +136,11 @@ def action(beam, solution, mode=0):
         q, qdot = (V.T @ mass @ x[:, k] for x in (solution.f, solution.fdot))
         out.append((qdot[mode] ** 2 + omega[mode] ** 2 * q[mode] ** 2) / (2 * omega[mode]))
     return np.array(out)
+
+
+def peaks(t, u):
+    """The local maxima of u(t), refined by a parabola through each sampled maximum and its
+    neighbours: their values."""
+    k = np.flatnonzero((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:])) + 1
+    left, mid, right = u[k - 1], u[k], u[k + 1]
+    return mid - (right - left) ** 2 / (8.0 * (left - 2.0 * mid + right))

@@ -6,7 +6,7 @@ import pytest
 from scipy.integrate import quad
 
 import appendage as ap
-from conftest import Fixed, action
+from conftest import Fixed, action, peaks
 
 
 @pytest.mark.parametrize("value", [-0.1, 1.0, 1.5, float("nan"), float("inf"), True, None])
@@ -14,14 +14,6 @@ def test_damping_ratio_is_checked(value):
     """A damping ratio outside [0, 1), or not a number, is refused, naming the range."""
     with pytest.raises(ValueError, match=r"damping_ratio must be a real number in \[0, 1\)"):
         ap.Beam(1.0, 1.0, damping_ratio=value)
-
-
-def peaks(t, u):
-    """The local maxima of u(t), refined by a parabola through each sampled maximum and its
-    neighbours: their values."""
-    k = np.flatnonzero((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:])) + 1
-    left, mid, right = u[k - 1], u[k], u[k + 1]
-    return mid - (right - left) ** 2 / (8.0 * (left - 2.0 * mid + right))
 
 
 @pytest.mark.parametrize("tip_mass", [0.0, 1.0])

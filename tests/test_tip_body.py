@@ -9,7 +9,7 @@ import pytest
 
 import appendage as ap
 from appendage.studies import tip_body
-from conftest import Fixed, action
+from conftest import Fixed, action, peaks
 
 BEAM = ap.paper_case("uniform").system
 
@@ -108,8 +108,8 @@ def test_convergence_in_n_with_a_tip_mass():
 def test_fixed_length_motion_has_the_frozen_frequency():
     """Reference: λ_1 of the frequency equation (mpmath). A fixed-length run (DOP853) started in
     the first Galerkin mode of 3 shapes oscillates at ω_1 = λ_1² (EI/mL⁴)^(1/2) within that
-    Galerkin error (4.7e-4 for μ = 1): its period from the zero crossings of the tip
-    deflection agrees to 6e-4."""
+    Galerkin error (4.714e-4 for μ = 1): its period from the zero crossings of the tip
+    deflection is short by less than 6e-4 (measured 4.712e-4)."""
     L, mu, n = 3.0, 1.0, 3
     beam = ap.Beam(BEAM.EI, BEAM.m, tip_mass=mu * BEAM.m * L)
     _, V = beam.frozen_modes(L, n)
@@ -153,3 +153,33 @@ def test_closed_forms_refuse_a_tip_body_or_damping(extra):
             ap.uncoupled(case, [0.0, 1.0])
     with pytest.raises(ValueError, match=next(iter(extra))):
         ap.square_exact(case, [0.0, 1.0])
+
+
+def test_amplitude_law_with_a_tip_mass_follows_a_coupled_run():
+    """Reference: the coupled Eq. 7 with the tip body (Magnus, 4 shapes). A unit beam with
+    M = m L0 deployed from 1 to 2 m at 4 mm/s: the tip-deflection peak near 2 m over that near
+    1 m is ``tip_amplitude``'s ratio between their lengths (1.586) to 1e-4 (measured 1.1e-5);
+    the bare law L^(1/2) misses it by 13 %."""
+    beam = ap.Beam(1.0, 1.0, tip_mass=1.0)
+    n = 4
+    _, V = beam.frozen_modes(1.0, n)
+    case = ap.Case(beam, ap.Uniform(1.0, 4e-3), V[:, 0] * 1e-2, np.zeros(n), 250.0)
+    t = np.concatenate([np.linspace(0.0, 6.0, 1201), np.linspace(234.0, 250.0, 3201)])
+    solution = ap.integrate(case, t, method="magnus", rtol=1e-9)
+    u = np.abs(solution.deflection)
+    first, last = peaks(t[:1201], u[:1201])[0], peaks(t[1201:], u[1201:])[-1]
+    k = np.flatnonzero((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:])) + 1
+    law = tip_body.tip_amplitude(beam, solution.length[[k[0], k[-1]]])[-1]
+    assert abs(last / first / law - 1) < 1e-4
+    assert last / first / np.sqrt(solution.length[k[-1]] / solution.length[k[0]]) > 1.1
+
+
+@pytest.mark.parametrize(("mu", "exponent"), [(0.0, 0.5), (1.0, 0.7010), (100.0, 0.7494)])
+def test_amplitude_exponent_from_bare_to_heavy(mu, exponent):
+    """References: the paper's L^(1/2) (Eqs. 16b, 22b, 32) with no tip body, and the limit of a
+    heavy tip, L^(3/4) (a massless spring of stiffness 3EI/L³ carrying M: ω ∝ L^(-3/2), the
+    action E/ω ∝ M ω a² conserved); between them the measured local exponents of
+    ``amplitude_exponent`` (0.7010 at μ = 1, 0.7494 at μ = 100, to 1e-4)."""
+    value = tip_body.amplitude_exponent(mu)
+    assert abs(value - exponent) < 1e-4
+    assert 0.5 - 1e-9 < value < 0.75

@@ -68,25 +68,28 @@ def _determinant(lam, mu, kappa):
     return (moment[0] * shear[1] - moment[1] * shear[0]) / ch**2
 
 
+def _roots(mu, kappa, count):
+    """The first ``count`` roots of ``_determinant`` at the working precision (mpf): each
+    bracketed by a sign change on a grid of step 0.01 from 0.05 and refined by mpmath.findroot
+    (Anderson's bracketing method)."""
+    grid = np.arange(0.05, (count + 1) * np.pi, 0.01)
+    values = [_determinant(mpmath.mpf(x), mu, kappa) for x in grid]
+    roots = []
+    for k in range(len(grid) - 1):
+        if mpmath.sign(values[k]) != mpmath.sign(values[k + 1]):
+            roots.append(mpmath.findroot(lambda x: _determinant(x, mu, kappa),
+                                         (grid[k], grid[k + 1]), solver="anderson"))
+            if len(roots) == count:
+                break
+    return roots
+
+
 def frequency_roots(mu, kappa=0.0, count=1, digits=30):
     """The first ``count`` roots λ of the clamped beam's frequency equation with a tip body of
     mass ratio ``mu`` = M/(mL) and inertia ratio ``kappa`` = J/(mL³) (module docstring), by
-    mpmath at ``digits`` digits: floats, shape (count,); ω = λ² (EI/mL⁴)^(1/2).
-
-    Each root is bracketed by a sign change of the determinant on a grid of step 0.01 from 0.05
-    and refined by mpmath.findroot (Anderson's bracketing method)."""
+    mpmath at ``digits`` digits: floats, shape (count,); ω = λ² (EI/mL⁴)^(1/2)."""
     with mpmath.workdps(digits):
-        grid = np.arange(0.05, (count + 1) * np.pi, 0.01)
-        values = [_determinant(mpmath.mpf(x), mu, kappa) for x in grid]
-        roots = []
-        for k in range(len(grid) - 1):
-            if mpmath.sign(values[k]) != mpmath.sign(values[k + 1]):
-                root = mpmath.findroot(lambda x: _determinant(x, mu, kappa),
-                                       (grid[k], grid[k + 1]), solver="anderson")
-                roots.append(float(root))
-                if len(roots) == count:
-                    break
-    return np.array(roots)
+        return np.array([float(root) for root in _roots(mu, kappa, count)])
 
 
 def galerkin_roots(mu, kappa, n):
@@ -122,19 +125,60 @@ def convergence(mu, kappa=0.0, modes=range(1, 51), tolerances=(1e-3, 1e-6)):
     return Convergence(modes, errors, needed)
 
 
+def _exact_mode(mu, kappa):
+    """(λ, d, φ) of the first exact mode at the working precision: φ(ξ) = (cosh λξ - cos λξ)
+    + d (sinh λξ - sin λξ), d from the tip's shear condition φ‴ + μλ⁴ φ = 0 (mpmath);
+    φ(x, k) is the k-th derivative."""
+    lam = _roots(mu, kappa, 1)[0]
+    ch, sh, co, si = mpmath.cosh(lam), mpmath.sinh(lam), mpmath.cos(lam), mpmath.sin(lam)
+    d = -(lam**3 * (sh - si) + mu * lam**4 * (ch - co)) / (
+        lam**3 * (ch + co) + mu * lam**4 * (sh - si))
+
+    def phi(x, k=0):
+        return mpmath.diff(lambda z: (mpmath.cosh(lam * z) - mpmath.cos(lam * z))
+                           + d * (mpmath.sinh(lam * z) - mpmath.sin(lam * z)), x, k)
+
+    return lam, d, phi
+
+
 def exact_root_loads(mu, kappa=0.0):
     """(M_root, V_root) per unit tip deflection of the first exact mode of a unit beam
-    (EI = m = L = 1) vibrating at a frozen length: EI φ''(0) / φ(1) and -EI φ'''(0) / φ(1) for
-    φ = (cosh λξ - cos λξ) + d (sinh λξ - sin λξ) satisfying the tip conditions (mpmath)."""
+    (EI = m = L = 1) vibrating at a frozen length: EI φ''(0) / φ(1) and -EI φ‴(0) / φ(1)
+    (``_exact_mode``, mpmath)."""
     with mpmath.workdps(30):
-        lam = mpmath.mpf(frequency_roots(mu, kappa, digits=30)[0])
-        lam = mpmath.findroot(lambda x: _determinant(x, mu, kappa), lam)
-        ch, sh, co, si = mpmath.cosh(lam), mpmath.sinh(lam), mpmath.cos(lam), mpmath.sin(lam)
-        # the shear condition fixes d: φ''' + μλ⁴ φ = 0 at ξ = 1
-        d = -(lam**3 * (sh - si) + mu * lam**4 * (ch - co)) / (
-            lam**3 * (ch + co) + mu * lam**4 * (sh - si))
-        tip = (ch - co) + d * (sh - si)
+        lam, d, phi = _exact_mode(mu, kappa)
+        tip = phi(1)
         return float(2 * lam**2 / tip), float(-2 * d * lam**3 / tip)
+
+
+def tip_amplitude(beam, L):
+    """The adiabatic law of the first mode's tip amplitude with a tip body, a(L) / a(L[0]) at the
+    lengths ``L`` (m, array) of ``beam`` (its EI, m, tip_mass M, tip_inertia J).
+
+    The action E/ω of the mode is conserved in a slow deployment. With the exact mode φ(ξ),
+    u = q φ(y/L), its energy is ½ m_eff ω² q², m_eff = m L [∫φ² dξ + μ φ(1)² + κ φ'(1)²], so the
+    tip amplitude φ(1) q ∝ [m_eff ω / φ(1)²]^(-1/2) ∝ L^(1/2) [λ² R]^(-1/2), with
+    R = (∫φ² dξ + μ φ(1)² + κ φ'(1)²) / φ(1)², ω = λ² (EI/m)^(1/2) / L². Bare (R = 1/4, λ fixed):
+    the paper's L^(1/2); a heavy mass (μ → ∞, λ⁴ → 3/μ, R → μ): a ∝ L^(1/2) μ^(-1/4) ∝ L^(3/4)."""
+    def law(length):
+        mu = beam.tip_mass / (beam.m * length)
+        kappa = beam.tip_inertia / (beam.m * length**3)
+        with mpmath.workdps(20):
+            lam, _, phi = _exact_mode(mu, kappa)
+            tip = phi(1)
+            R = (mpmath.quad(lambda x: phi(x) ** 2, [0, 1]) + mu * tip**2
+                 + kappa * phi(1, 1) ** 2) / tip**2
+            return float(mpmath.sqrt(length / (lam**2 * R)))
+
+    values = np.array([law(length) for length in np.atleast_1d(L)])
+    return values / values[0]
+
+
+def amplitude_exponent(mu, step=1e-3):
+    """d ln a / d ln L of ``tip_amplitude`` for a tip mass of ratio ``mu`` = M/(mL) (no rotary
+    inertia), by a central difference of ``step`` in ln L: 1/2 bare, → 3/4 as μ → ∞."""
+    beam = Beam(1.0, 1.0, tip_mass=mu)
+    return float(np.diff(np.log(tip_amplitude(beam, np.exp([-step, step]))))[0] / (2 * step))
 
 
 def galerkin_root_loads(mu, kappa, n):
