@@ -155,12 +155,13 @@ class Solution:
 
     @property
     def root_moment(self):
-        """The bending moment at the root by force summation, EI u_yy(0, t) (N m), at ``t``."""
+        """The bending moment at the root by force summation, EI u_yy(0, t), in N m at each time of
+        ``t``."""
         return self._summed[0]
 
     @property
     def root_shear(self):
-        """The shear at the root by force summation, -EI u_yyy(0, t) (N), at ``t``."""
+        """The shear at the root by force summation, -EI u_yyy(0, t), in N at each time of ``t``."""
         return self._summed[1]
 
 

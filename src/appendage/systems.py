@@ -2,10 +2,11 @@
 with switches that keep what the paper drops (all off: the paper's model)."""
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import ClassVar, Protocol, runtime_checkable
 
 import numpy as np
-from scipy.linalg import eigh, solve
+from scipy.linalg import eigh
 
 from . import validation
 from .matrices import (
@@ -55,8 +56,8 @@ class System(Protocol):
 
     @property
     def closed_form_obstacle(self) -> str:
-        """Why the uncoupled closed forms of ``closed_forms`` do not hold for this system (its
-        parameters add terms they lack), or "" if they may."""
+        """Returns why the uncoupled closed forms of ``closed_forms`` do not hold for this system
+        (its parameters add terms they lack), or "" if they may."""
 
     def matrices(self, n):
         """(A, B) of the Galerkin equations for ``n`` modes: dimensionless n × n arrays."""
@@ -117,6 +118,17 @@ def _coefficients(system, n, schedule):
                 -2.0 * rate * A)
 
     return switched
+
+
+@lru_cache(maxsize=32)
+def _tip_parts(beam, n):
+    """(M/m) b bᵀ, (J/m) c cᵀ and (M/m) S with ``axial_inertia`` (else zeros), in m and m³, for
+    ``Beam.tip_terms`` (b, c, S of ``beam_tip_terms``); cached, as the integrators ask at every
+    evaluation."""
+    b, c, S = beam_tip_terms(n)
+    mass = beam.tip_mass / beam.m
+    axial = mass * S if beam.axial_inertia else np.zeros((n, n))
+    return mass * np.outer(b, b), beam.tip_inertia / beam.m * np.outer(c, c), axial
 
 
 @dataclass(frozen=True)
@@ -185,8 +197,8 @@ class Beam:
 
     @property
     def closed_form_obstacle(self):
-        """Why the paper's uncoupled closed forms do not hold for this beam ("" if they may):
-        a tip body or damping adds terms to Eq. 7 that they lack."""
+        """Returns why the paper's uncoupled closed forms do not hold for this beam ("" if they
+        may): a tip body or damping adds terms to Eq. 7 that they lack."""
         kept = [name for name in ("tip_mass", "tip_inertia", "damping_ratio")
                 if getattr(self, name)]
         if not kept:
@@ -211,11 +223,9 @@ class Beam:
         u_y(L) = L^(-3/2) c·f by Eqs. 5a, 6a, put into Lagrange's equations; Γ is not skew: the
         body's share of the inertia falls as L grows. With ``axial_inertia`` the body's axial
         force -M L̈ adds μ S to H (S is the fifth array; zero without the switch). Dimensionless."""
-        b, c, S = beam_tip_terms(n)
-        mu, kappa = self.tip_mass / (self.m * L), self.tip_inertia / (self.m * L**3)
-        P, Q = mu * np.outer(b, b), kappa * np.outer(c, c)
-        axial = mu * S if self.axial_inertia else np.zeros((n, n))
-        return P + Q, P + 3.0 * Q, P / 2.0 + 1.5 * Q, 0.75 * P + 3.75 * Q, axial
+        P, Q, S = _tip_parts(self, n)
+        P, Q = P / L, Q / L**3
+        return P + Q, P + 3.0 * Q, P / 2.0 + 1.5 * Q, 0.75 * P + 3.75 * Q, S / L
 
     def damping(self, L, n):
         """The matrix D(L) that ``damping_ratio`` ζ adds to Eq. 7, D ḟ on its left (1/s, n × n):
@@ -276,9 +286,8 @@ class Beam:
             velocity = rate * (2.0 * A - Gamma)
             if self.damping_ratio:
                 velocity = velocity + self.damping(L, n)
-            K, G = np.split(solve(eye + mass, np.hstack([stiffness, velocity]),
-                                  assume_a="pos"), 2, axis=1)
-            return -K, -G
+            solved = np.linalg.solve(eye + mass, np.hstack([stiffness, velocity]))
+            return -solved[:, :n], -solved[:, n:]
 
         return coefficients
 
