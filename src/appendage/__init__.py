@@ -16,7 +16,8 @@ Schedules and systems
     Uniform                L = L0 + V t (Eq. 9)
     Exponential            L = L0 exp(rate_constant t) (Eqs. 17, 37)
     SquareLinear           L² = L0² + c t (Eq. 23)
-    Beam                   a cantilevered beam, EI (N m²), m (kg/m) (Eqs. 5-8)
+    Beam                   a cantilevered beam, EI (N m²), m (kg/m) (Eqs. 5-8); a tip body
+                           (tip_mass kg, tip_inertia kg m²) and modal damping (damping_ratio)
     Tether                 a tether, ms (kg), rho (kg/m), Omega (rad/s) (Eqs. 33-36)
     System                 what a system tells the solvers (Beam and Tether implement it)
 
@@ -31,8 +32,9 @@ Cases and initial conditions
 Solving
     integrate              the coupled Eq. 7 / Eq. 35, numerically (solve_ivp or "magnus")
     square_exact           Eq. 29, the exact coupled solution of the square-linear case
-    Solution               t (s), f, fdot, length (m), deflection (m) of a solved case, and the
+    Solution               t (s), f, fdot, length (m), deflection (m) of a solved case, the
                            integrator's diagnostics (method, rtol, steps, evaluations, status)
+                           and a beam's root loads (root_moment N m, root_shear N)
     IntegrationError       integrate failed; its solution holds the times reached
     simulate               a case solved every way it can be, as a Report (the simulate command)
     Report                 what simulate returns

@@ -23,6 +23,7 @@ it. Each module is one study, named for what it measures; the pages call them in
         truncation        how many modes the answers need
         switched_laws     do the amplitude laws survive in the fuller models
         buckling          Greenhill's load and the buckling length of an accelerating beam
+        tip_body          a body on the tip: its terms in Eq. 7, frequencies, amplitude law
         exudyn            the one loader of the EXUDYN peer check's results
 
     Solving it fast, and your own appendage
