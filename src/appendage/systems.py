@@ -212,17 +212,18 @@ class Beam:
         return self.tip_mass > 0 or self.tip_inertia > 0
 
     def tip_terms(self, n, L):
-        """(𝕄, Γ, H, W, S) that a tip body adds to Eq. 7 at length ``L`` (m), n × n each:
+        """(𝕄, Γ, H, W, H_N) that a tip body adds to Eq. 7 at length ``L`` (m), n × n each:
 
-            (I + 𝕄) f̈ + (L̇/L)(2A - Γ) ḟ + [(L̈/L)(A - H) - (L̇/L)² (B - W) + Λ] f = 0,
+            (I + 𝕄) f̈ + (L̇/L)(2A - Γ) ḟ + [(L̈/L)(A - E - H - H_N) - (L̇/L)² (B - W) + Λ] f = 0
 
-        with μ = M/(mL), κ = J/(mL³), P = b bᵀ, Q = c cᵀ (b, c, S of ``beam_tip_terms``):
-        𝕄 = μP + κQ, Γ = μP + 3κQ, H = μP/2 + 3κQ/2, W = 3μP/4 + 15κQ/4. Derivation (SymPy,
+        (E of ``axial_force_terms``), with μ = M/(mL), κ = J/(mL³), P = b bᵀ, Q = c cᵀ (b, c, S
+        of ``beam_tip_terms``): 𝕄 = μP + κQ, Γ = μP + 3κQ, H = μP/2 + 3κQ/2,
+        W = 3μP/4 + 15κQ/4, and H_N = μS with ``axial_inertia`` (the body's axial force -M L̈
+        acting on the whole beam), else zero. Derivation (SymPy,
         ``studies.tip_body.lagrange_residual``): the body's kinetic energy
         ½ M [d/dt u(L(t), t)]² + ½ J [d/dt u_y(L(t), t)]², u(L) = L^(-1/2) b·f and
         u_y(L) = L^(-3/2) c·f by Eqs. 5a, 6a, put into Lagrange's equations; Γ is not skew: the
-        body's share of the inertia falls as L grows. With ``axial_inertia`` the body's axial
-        force -M L̈ adds μ S to H (S is the fifth array; zero without the switch). Dimensionless."""
+        body's share of the inertia falls as L grows. Dimensionless."""
         P, Q, S = _tip_parts(self, n)
         P, Q = P / L, Q / L**3
         return P + Q, P + 3.0 * Q, P / 2.0 + 1.5 * Q, 0.75 * P + 3.75 * Q, S / L
@@ -254,7 +255,8 @@ class Beam:
     def axial_force_terms(self, n):
         """(E, j, K0): the switches add K0 - (L̈/L)(E + diag(j) / L⁴) to C of Eq. 7. With
         ``axial_inertia``, E = ``beam_axial_matrix(n)`` (from m L̈ ∫v dy, v of Eq. 1); j = K0 = 0.
-        Units: E dimensionless, j in m⁴, K0 in 1/s²."""
+        The tip body's axial force is not among them (``tip_terms``' H_N). Units: E
+        dimensionless, j in m⁴, K0 in 1/s²."""
         E = beam_axial_matrix(n) if self.axial_inertia else np.zeros((n, n))
         return E, np.zeros(n), np.zeros((n, n))
 
