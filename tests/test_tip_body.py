@@ -183,3 +183,15 @@ def test_amplitude_exponent_from_bare_to_heavy(mu, exponent):
     value = tip_body.amplitude_exponent(mu)
     assert abs(value - exponent) < 1e-4
     assert 0.5 - 1e-9 < value < 0.75
+
+
+def test_description_names_the_tip_body():
+    """A case's one-line description (``simulate``'s summary) gives the nonzero options with
+    their units and no longer calls the model the paper's; the paper's beam reads as before."""
+    from appendage.casefile import describe
+    paper = ap.paper_case("uniform")
+    assert "(the paper's model)" in describe(paper)
+    beam = ap.Beam(BEAM.EI, BEAM.m, tip_mass=1.5, tip_inertia=0.02)
+    text = describe(ap.Case(beam, paper.schedule, paper.f0, paper.fdot0, 20.0))
+    assert "tip_mass = 1.5 kg, tip_inertia = 0.02 kg m²" in text
+    assert "paper's model" not in text and "damping_ratio" not in text

@@ -350,7 +350,7 @@ def check_limits(case, settings):
             return
         lg_slowness = lg_slowness - math.log10((frozen[0] / bare[0]).min())
         lg_phase = lg_phase + math.log10(max(1.0, (frozen[-1] / bare[-1]).max()))
-        on = ", ".join(k for k in system.switches if getattr(system, k))
+        on = ", ".join(k for k in (*system.switches, *system.options) if getattr(system, k))
 
         def factor(_words, change, _name):   # the switches' terms set the frequencies here
             return (f"the frequencies, which {on} change here, must be at least "
@@ -416,8 +416,11 @@ def describe(case):
     system, s = case.system, case.schedule
     text = f"{system.kind} " + ", ".join(f"{name} = {getattr(system, name):g} {unit}"
                                          for name, unit in system.parameters.items())
+    text += "".join(f", {name} = {getattr(system, name):g}" + (f" {unit}" if unit else "")
+                    for name, unit in system.options.items() if getattr(system, name))
     on = [name for name in system.switches if getattr(system, name)]
-    text += f" ({', '.join(on)} on)" if on else " (the paper's model)"
+    text += f" ({', '.join(on)} on)" if on else " (the paper's model)" if system.is_paper_model \
+        else ""
     L = case.schedule.length(np.array([0.0, case.t_end]))
     label, unit = _CONSTANT_TEXT[s.constant]
     return (f"{text}; {s.law}, {label}{getattr(s, s.constant):.4g} {unit}: L = {L[0]:.4g} m to "

@@ -26,8 +26,9 @@ class System(Protocol):
     implement it, so no module needs a class's name.
 
     Facts (class attributes): ``kind`` (its word in text and case files: "beam", "tether"),
-    ``parameters`` ({field: unit} of the numbers that define it) and ``switches`` (its boolean
-    fields that keep what the paper drops), ``observed_xi``, ``observed_place`` and
+    ``parameters`` ({field: unit} of the numbers that define it), ``switches`` (its boolean
+    fields that keep what the paper drops) and ``options`` ({field: unit} of its optional numbers,
+    0 in the paper's model), ``observed_xi``, ``observed_place`` and
     ``observed_point`` (where and what ``Solution.deflection`` is), ``length_exponent`` (e in
     u = L^e Σ f_i φ_i), the paper's ``amplitude_exponent`` and its name ``amplitude_law``, the
     coupled ``equation_of_motion``'s number, and ``closed_forms``: for each length law (schedule
@@ -41,6 +42,7 @@ class System(Protocol):
     kind: ClassVar[str]
     parameters: ClassVar[dict]
     switches: ClassVar[tuple]
+    options: ClassVar[dict]
     observed_xi: ClassVar[float]
     observed_place: ClassVar[str]
     observed_point: ClassVar[str]
@@ -157,6 +159,9 @@ class Beam:
     """The numbers that define a beam, with their units."""
 
     switches: ClassVar[tuple] = ("axial_inertia",)
+
+    options: ClassVar[dict] = {"tip_mass": "kg", "tip_inertia": "kg m²", "damping_ratio": ""}
+    """The optional numbers, with their units ("" dimensionless): 0 in the paper's model."""
 
     observed_xi: ClassVar[float] = 1.0
     """Where ``Solution.deflection`` is taken: the tip, ξ = y/L = 1."""
@@ -345,6 +350,9 @@ class Tether:
     """The numbers that define a tether, with their units."""
 
     switches: ClassVar[tuple] = ("tether_weight", "axial_inertia", "orbit_stiffness")
+
+    options: ClassVar[dict] = {}
+    """No optional numbers."""
 
     observed_xi: ClassVar[float] = 0.5
     """Where ``Solution.deflection`` is taken: the midpoint, ξ = y/L = 1/2."""
