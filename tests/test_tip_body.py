@@ -85,7 +85,7 @@ def test_determinant_without_a_body_is_eq_6c():
 def test_galerkin_frequencies_approach_the_exact_ones_from_above(mu, kappa, error):
     """Reference: ``frequency_roots`` (mpmath) of the body's boundary conditions, φ''' = -μλ⁴φ,
     φ'' = +κλ⁴φ'. With 20 shapes ω_1 is above it (Rayleigh-Ritz) by less than ``error``
-    (measured 1.7e-6, 1.0e-6 and 3.8e-4). With the opposite sign of the moment condition the
+    (measured 1.7e-6, 1.2e-6 and 3.8e-4). With the opposite sign of the moment condition the
     root (1.3047 for κ = 0.1) would lie above the Galerkin upper bound: that sign is wrong."""
     exact = tip_body.frequency_roots(mu, kappa)[0] ** 2
     galerkin = tip_body.galerkin_roots(mu, kappa, 20)[0] ** 2
