@@ -126,3 +126,24 @@ def test_peer_table_and_figure(checks):
     worst = max(exudyn.moving(checks).values(), key=lambda c: c.error["paper"])
     np.testing.assert_allclose(left.lines[0].get_ydata(), 1e3 * worst.models["axial inertia"])
     assert len(right.lines) == 2 * len(checks)
+
+
+def test_exudyn_with_a_tip_mass_agrees_with_the_tip_body_terms():
+    """Reference: EXUDYN (validation/exudyn_tip_mass.json), a 1 kg point mass on the free end of
+    the same soft beam, uniform (L̈ = 0) and b = 0.05 exponential deployments, extrapolated to
+    h -> 0. ``Beam(..., tip_mass=1, axial_inertia=True)`` (n = 10, DOP853) agrees within the mesh
+    uncertainty (measured 0.0068 % and 0.034 % against 0.017 % and 0.060 %); without the body's
+    share of the axial force the exponential run misses by 17 %, and the bare beam both by more
+    than 100 %. The margin: the truncation at n = 10, 1e-4 of the peak (n = 10 against 14)."""
+    data = exudyn.load(exudyn.TIP_DATA_FILE)
+    assert data.parameters["tip_mass_kg"] == 1.0 and set(data.runs) == {"uniform",
+                                                                       "exponential_0.05"}
+    checks = exudyn.peer_check(data, modes=10, rtol=1e-10, method="DOP853")
+    for key, check in checks.items():
+        assert check.error["axial inertia"] < check.uncertainty + 1e-4, (key, check.error)
+        bare = ap.integrate(ap.Case(ap.Beam(1.0, 1.0, axial_inertia=True), check.schedule,
+                                    [data.parameters["amplitude_a"]], [0.0], check.t[-1]),
+                            check.t, n=10)
+        peak = np.abs(check.extrapolated).max()
+        assert np.abs(bare.deflection - check.extrapolated).max() > peak, key
+    assert checks["exponential_0.05"].error["paper"] > 0.1, "the body's axial force matters"

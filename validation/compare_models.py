@@ -2,6 +2,7 @@
 the same with the axial force of the accelerating deployment (``Beam(EI, m, axial_inertia=True)``).
 
     python validation/compare_models.py        # the numbers of the table in validation/README.md
+    python validation/compare_models.py --tip-mass   # the same for the runs with a tip mass
 
 Every number is relative to the peak of EXUDYN's extrapolated tip deflection, max_t |u|:
 the largest difference from each model, the mesh uncertainty (the two extrapolations' difference),
@@ -9,6 +10,8 @@ the observed order of the three meshes, and each mesh's and extrapolation's diff
 model EXUDYN agrees with. The data file is read by ``appendage.studies.exudyn.load``, which the
 book's page "What the model leaves out" uses too.
 """
+
+import argparse
 
 import numpy as np
 
@@ -37,9 +40,13 @@ def rows(data):
 
 
 def main():
-    data = exudyn.load()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tip-mass", action="store_true",
+                        help=f"the runs with a point mass at the tip ({exudyn.TIP_DATA_FILE.name})")
+    data = exudyn.load(exudyn.TIP_DATA_FILE if parser.parse_args().tip_mass else exudyn.DATA_FILE)
     h = data.parameters["meshes_h_m"]
-    print(f"{exudyn.DATA_FILE.name}: {data.date}, EXUDYN {data.versions['exudyn']}")
+    print(f"{data.date}, EXUDYN {data.versions['exudyn']}, tip mass "
+          f"{data.parameters.get('tip_mass_kg', 0.0):g} kg")
     print("| case | paper's model | axial-inertia model | mesh uncertainty | observed order | "
           + " | ".join(f"h = 1/{1 / x:g} m" for x in h) + " | 2u(h/2) - u(h) | 2u(h/4) - u(h/2) |")
     print("|" + " --- |" * 10)

@@ -9,6 +9,9 @@ writes the tip deflection, its Richardson extrapolations 2u(h/2) - u(h) and 2u(h
 their largest difference (the mesh uncertainty) to ``validation/exudyn_deployment.json``.
 ``load`` reads that file (``PeerData``), ``PeerData.case`` gives the same deployment as a
 ``Case``, and ``peer_check`` compares the two models with the finer extrapolation.
+``validation/exudyn_deployment.py --tip-mass`` writes the same for a beam with a point mass at its
+tip (``TIP_DATA_FILE``, its ``tip_mass_kg`` among the parameters): the check of the tip body's
+terms (``Beam(..., tip_mass)``), with and without the body's share of the axial force.
 """
 
 import json
@@ -30,6 +33,9 @@ from .switches import RTOL
 
 DATA_FILE = Path(__file__).resolve().parents[3] / "validation" / "exudyn_deployment.json"
 """The data file that ``validation/exudyn_deployment.py`` writes (in the source tree)."""
+
+TIP_DATA_FILE = DATA_FILE.with_name("exudyn_tip_mass.json")
+"""The data file of the runs with a point mass at the tip (``--tip-mass``)."""
 
 LAWS = {"Uniform": (Uniform, "V"), "Exponential": (Exponential, "b"),
         "SquareLinear": (SquareLinear, "c")}
@@ -77,9 +83,11 @@ class PeerData:
     runs: dict
 
     def beam(self, axial_inertia=False):
-        """The soft beam of the data file, with or without the axial force."""
+        """The soft beam of the data file, with or without the axial force, and with the file's
+        tip mass (none in the first data file)."""
         p = self.parameters
-        return Beam(p["EI_N_m2"], p["m_kg_per_m"], axial_inertia=axial_inertia)
+        return Beam(p["EI_N_m2"], p["m_kg_per_m"], axial_inertia=axial_inertia,
+                    tip_mass=p.get("tip_mass_kg", 0.0))
 
     def case(self, key, axial_inertia=False):
         """Run ``key`` as a ``Case``: EXUDYN's initial state, f_1(0) = a, the rest at rest."""
@@ -124,12 +132,12 @@ class PeerCheck:
     schedule: object
 
 
-def peer_check(data, modes=10, rtol=RTOL):
-    """{case key: PeerCheck} of every run of ``data`` against both models (Magnus at ``rtol``,
-    ``modes`` modes)."""
+def peer_check(data, modes=10, rtol=RTOL, method="magnus"):
+    """{case key: PeerCheck} of every run of ``data`` against both models (``method`` at
+    ``rtol``, ``modes`` modes)."""
     checks = {}
     for key, run in data.runs.items():
-        models = {label: integrate(data.case(key, inertia), run.t, n=modes, method="magnus",
+        models = {label: integrate(data.case(key, inertia), run.t, n=modes, method=method,
                                    rtol=rtol).deflection for label, inertia in MODELS.items()}
         scale = np.abs(models["axial inertia"]).max()
         checks[key] = PeerCheck(
