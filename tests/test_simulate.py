@@ -12,6 +12,7 @@ import struct
 import subprocess
 import sys
 import termios
+from pathlib import Path
 
 import matplotlib
 import numpy as np
@@ -22,6 +23,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
 
+import appendage as ap
 from appendage.__main__ import main
 from appendage.casefile import case_from_mapping, read_case
 from appendage.cases import Case
@@ -292,12 +294,21 @@ def test_the_csv_of_a_soft_beam(soft_beam_report, tmp_path):
     paths = write(soft_beam_report, tmp_path, "soft", formats=("png",))
     assert [p.name for p in paths] == ["soft.csv", "soft.png", "soft-summary.txt"]
     header, values = _read_csv(tmp_path / "soft.csv")
-    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
+    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m", "root_moment_Nm",
+                      "root_shear_N"]
     t = values[:, 0]
     np.testing.assert_allclose(t, np.linspace(0.0, 20.0, 201), rtol=0, atol=1e-8)
     np.testing.assert_allclose(values[:, 1], 2.0 + 0.2 * t, rtol=1e-9)
-    np.testing.assert_allclose(values[0, 2:], 0.05, rtol=1e-9)
+    np.testing.assert_allclose(values[0, 2:5], 0.05, rtol=1e-9)
     assert np.abs(values[:, 2]).max() > 0.05, "the deflection moves"
+    # the root loads at t = 0 against EI u_yy(0) and -EI u_yyy(0) of the initial shape written
+    # out from Eqs. 5a, 6a (u = L^(-1/2) Σ f_i φ_i(y/L)); the force summation they are computed by
+    # differs from the curvature by the truncation at n = 3 (measured below 1e-3 and 1e-2)
+    f0 = np.asarray(soft_beam_report.case.f0)
+    curvature = [sum(f0[i] * ap.cantilever_shape(i + 1, 0.0, k) for i in range(3))
+                 * 50.0 * 2.0**-0.5 / 2.0**k for k in (2, 3)]
+    assert abs(values[0, 5] / curvature[0] - 1) < 1e-3
+    assert abs(values[0, 6] / -curvature[1] - 1) < 1e-2
     assert (tmp_path / "soft-summary.txt").read_text(encoding="utf-8") == \
         summary(soft_beam_report)
 
@@ -354,7 +365,8 @@ def test_the_square_linear_case_says_it_has_no_bessel_form():
     assert "the square-linear law has no Bessel form" in _flat(text)
     assert "closed forms do not apply" not in _flat(text)
     header, values = table(report)
-    assert header == ["t_s", "L_m", "numerical_m", "exact_eq29_m", "uncoupled_eq31_m"]
+    assert header == ["t_s", "L_m", "numerical_m", "exact_eq29_m", "uncoupled_eq31_m",
+                      "root_moment_Nm", "root_shear_N"]
     np.testing.assert_allclose(values[:, 1], np.sqrt(4.0 + 1.6 * values[:, 0]), rtol=1e-12)
     # the Magnus integration and the exact coupled solution (Eq. 29, by the eigen-decomposition
     # of its constant matrix) agree (one mode: Eq. 31 is then exact as well)
@@ -441,7 +453,8 @@ def test_the_worked_example_from_the_command_line(tmp_path):
     assert rows[1][0] == pytest.approx(_beam_frequency(500.0, 0.5, 2.0, 0), rel=1e-4)
     assert rows[1][1] == pytest.approx(_beam_frequency(500.0, 0.5, 30.0, 0), rel=1e-4)
     header, values = _read_csv(out / "worked.csv")
-    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m"]
+    assert header == ["t_s", "L_m", "numerical_m", "bessel_m", "asymptotic_m", "root_moment_Nm",
+                      "root_shear_N"]
     np.testing.assert_allclose(values[:, 1], 2.0 + 28.0 / 300.0 * values[:, 0], rtol=1e-9)
     assert values[0, 2] == pytest.approx(0.1, rel=1e-9)
 
@@ -830,3 +843,43 @@ def test_modes_excited_by_the_coupling_are_named():
     case, s = case_from_mapping(data)
     text = _flat(summary(simulate(case, s.method, s.rtol, s.points)))
     assert re.search(r"mode 2 starts at rest but the coupling excites it to [0-9.e-]+ m", text)
+
+
+def test_a_boom_with_a_tip_body_from_a_case_file(tmp_path):
+    """The [beam] keys tip_mass, tip_inertia and damping_ratio (examples/boom_with_tip_mass.toml
+    is read as written). References: the frequency equation of a clamped beam with a tip body
+    (mpmath, ``studies.tip_body.frequency_roots``) for the summary's frequencies of mode 1 at the
+    start and end, within the Galerkin error of n = 4 with that inertia (measured 1e-3 at most);
+    the adiabatic law with the tip body and damping (``tip_body.tip_amplitude`` times
+    exp(-∫ζω_1 dt)) for the growth line. Bad values are refused with the key and its range."""
+    from appendage.studies.tip_body import frequency_roots
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "boom_with_tip_mass.toml"
+    case, _ = read_case(example)
+    assert (case.system.tip_mass, case.system.tip_inertia, case.system.damping_ratio) == (
+        1.0, 0.002, 0.005)
+    data = {"beam": {"EI": 1500.0, "m": 0.2, "tip_mass": 1.0, "tip_inertia": 0.002,
+                     "damping_ratio": 0.005},
+            "deployment": {"law": "uniform", "L0": 1.0, "duration": 10.0, "L_end": 1.5},
+            "initial": {"deflection": 0.01, "mix": [1.0, 0.0, 0.0, 0.0]},
+            "solve": {"points": 2001, "rtol": 1e-8}}
+    case, s = case_from_mapping(data)
+    text = summary(simulate(case, s.method, s.rtol, s.points))
+    beam = case.system
+    for column, L in enumerate((1.0, 1.5)):
+        lam = frequency_roots(beam.tip_mass / (beam.m * L), beam.tip_inertia / (beam.m * L**3))[0]
+        hertz = lam**2 * math.sqrt(beam.EI / (beam.m * L**4)) / (2 * math.pi)
+        assert _mode_rows(text)[1][column] == pytest.approx(hertz, rel=1e-3)
+    assert "adiabatic law with the tip body and damping" in _flat(text)
+    assert "peak root moment" in _flat(text) and "peak root shear" in _flat(text)
+    for key, value, words in (("tip_mass", -1.0, "tip_mass"), ("damping_ratio", 1.0,
+                                                               "damping_ratio")):
+        bad = {**data, "beam": {**data["beam"], key: value}}
+        with pytest.raises(ValueError, match=words):
+            case_from_mapping(bad)
+    tether = {"tether": {"ms": 1000.0, "rho": 5e-3, "Omega": 1e-3, "tip_mass": 1.0},
+              "deployment": {"law": "exponential", "L0": 2e4, "duration": 10.0,
+                             "rate_constant": -1e-4},
+              "initial": {"deflection": 10.0}}
+    with pytest.raises(ValueError, match="unknown key 'tip_mass'"):
+        case_from_mapping(tether)

@@ -195,3 +195,41 @@ def test_description_names_the_tip_body():
     text = describe(ap.Case(beam, paper.schedule, paper.f0, paper.fdot0, 20.0))
     assert "tip_mass = 1.5 kg, tip_inertia = 0.02 kg m²" in text
     assert "paper's model" not in text and "damping_ratio" not in text
+
+
+def test_modal_frequency_with_a_tip_body_is_the_frozen_frequency():
+    """Reference: the clamped beam's frequency equation with a tip mass (mpmath,
+    ``tip_body.frequency_roots``), mode 1 at μ = M/(mL) = 1 and 1/2 along a uniform deployment
+    (L̈ = 0): ``envelopes.modal_frequency`` gives λ₁² (EI/mL⁴)^(1/2) within the Galerkin error of
+    n = 10 shapes (measured 1.3e-5 at μ = 1), where the bare frequency is 60 % too high."""
+    from appendage.envelopes import modal_frequency
+
+    beam = ap.Beam(2.0, 0.5, tip_mass=1.0)
+    case = ap.Case(beam, ap.Uniform(2.0, 0.1), [0.1], [0.0], 20.0)
+    t = np.array([0.0, 20.0])
+    omega = modal_frequency(case, t, 10)[0]
+    for length, w in zip(case.schedule.length(t), omega, strict=True):
+        lam = tip_body.frequency_roots(beam.tip_mass / (beam.m * length))[0]
+        exact = lam**2 * np.sqrt(beam.EI / (beam.m * length**4))
+        assert abs(w / exact - 1) < 3e-5, (length, w, exact)
+    bare = modal_frequency(ap.Case(ap.Beam(2.0, 0.5), case.schedule, [0.1], [0.0], 20.0), t)[0]
+    assert np.all(bare > 1.5 * omega)
+
+
+def test_modal_amplitude_with_a_tip_body_follows_the_frozen_mode():
+    """Reference: the adiabatic law with a tip body (``tip_body.tip_amplitude``, from the exact
+    mode by mpmath) and a direct integration (DOP853, n = 4) of a slow deployment, L = 1 -> 2 m
+    (slowness below 2e-3), started in the frozen first mode with a 1 kg mass on a unit beam:
+    ``modal_amplitude`` in the frozen modes grows as the law (measured 1.6089 against 1.6076),
+    and keeps the other modes at round-off share (measured 1.1e-5 of mode 1)."""
+    from appendage.envelopes import modal_amplitude
+
+    beam, n = ap.Beam(1.0, 1.0, tip_mass=1.0), 4
+    _, V = beam.frozen_modes(1.0, n)
+    f0 = V[:, 0] * 0.01 / beam.displacement(V[:, 0], 1.0, 1.0)
+    case = ap.Case(beam, ap.Uniform(1.0, 2e-3), list(f0), [0.0] * n, 500.0)
+    solution = ap.integrate(case, np.linspace(0.0, 500.0, 2001), n=n, rtol=1e-10)
+    share = modal_amplitude(case, solution).deflection
+    law = tip_body.tip_amplitude(beam, np.array([1.0, 2.0]))[-1]
+    assert abs(share[0, -1] / share[0, 0] / law - 1) < 3e-3 and share[0, 0] == pytest.approx(0.01)
+    assert share[1:].max() < 1e-4 * share[0].max()

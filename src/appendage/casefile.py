@@ -5,7 +5,9 @@ value out of range, is a ``ValueError`` naming it. The file, with units::
     [beam]                      # or [tether]: ms (kg), rho (kg/m), Omega (rad/s) and the
     EI = 500.0                  #   switches tether_weight, axial_inertia, orbit_stiffness
     m = 0.5                     #   (true/false, default false); beam: EI (N m²), m (kg/m),
-                                #   axial_inertia (default false)
+                                #   axial_inertia (default false), and optionally a tip body,
+                                #   tip_mass (kg) and tip_inertia (kg m², about the tip), and
+                                #   damping_ratio ζ in [0, 1) of every mode (default 0 each)
 
     [deployment]
     law = "uniform"             # "uniform" (Eq. 9), "exponential" (17, 37), "square-linear" (23)
@@ -65,9 +67,9 @@ from .systems import Beam, Tether
 LAWS = {law.law: (law.constant, law) for law in (Uniform, Exponential, SquareLinear)}
 """Each law's name in the file, its constant, and its schedule."""
 
-SYSTEMS = {system.kind: (system, tuple(system.parameters), system.switches)
+SYSTEMS = {system.kind: (system, tuple(system.parameters), system.switches + tuple(system.options))
            for system in (Beam, Tether)}
-"""Each system's table: its class, required numbers and optional switches."""
+"""Each system's table: its class, required numbers, and optional switches and numbers."""
 
 _CONSTANT_TEXT = {"V": ("V = ", "m/s"), "rate_constant": ("rate constant ", "1/s"),
                   "c": ("c = ", "m²/s")}
@@ -138,9 +140,9 @@ def _system(data, where):
         raise ValueError(f"{where}: give exactly one of the tables [beam] or [tether], got "
                          f"{len(present)}")
     name = present[0]
-    cls, numbers_, switches = SYSTEMS[name]
+    cls, numbers_, optional = SYSTEMS[name]
     table = _table(data, name, where)
-    _keys(table, name, numbers_ + switches, numbers_)
+    _keys(table, name, numbers_ + optional, numbers_)
     try:
         return cls(**table)
     except (TypeError, ValueError) as error:

@@ -13,6 +13,7 @@ spaced in ln L.
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.linalg import eigh
 from scipy.signal import find_peaks
 from scipy.stats import linregress
 
@@ -65,6 +66,12 @@ def modal_amplitude(case, solution):
     beam a_i L^(-1/2) abs(φ̂_i(1)) (Eqs. 5a, 6a), for a tether a_i abs(√2 sin(iπ/2)) (Eqs. 34a,
     34b), which vanishes for even i (a node at the midpoint).
 
+    With a tip body (``Beam.has_tip_body``) the shapes are coupled through its inertia, and the
+    modes are the frozen ones (``Beam.frozen_modes``, ω_i, V, Vᵀ(I + 𝕄)V = I): at each time
+    q = Vᵀ(I + 𝕄) f and q̇ = Vᵀ(I + 𝕄) ḟ (the frozen modal coordinates, dV/dt neglected as the
+    WKB ripple is), a_i = (q_i² + (q̇_i/ω_i)²)^(1/2), and the share of mode i at the tip is
+    a_i abs(u of the shape V_i).
+
     Returns a ``ModalAmplitude``: a_i in the units of f_i (m^(3/2) for a beam, m for a tether),
     the deflection amplitudes in m, ω_i in rad/s.
     """
@@ -80,6 +87,8 @@ def modal_amplitude(case, solution):
     if not np.all(np.isfinite(length)) or np.any(length <= 0):
         raise ValueError("solution.length must be finite and > 0")
     n = f.shape[0]
+    if getattr(case.system, "has_tip_body", False):
+        return _frozen_mode_amplitude(case, solution, f, fdot, length)
     omega = np.sqrt(case.system.stiffness(length, n))
     slowness = np.abs(case.schedule.rate(solution.t) / length) / omega
     modal = np.hypot(f, fdot / omega)
@@ -88,6 +97,20 @@ def modal_amplitude(case, solution):
                                                case.system.observed_xi) for i in range(n)])
     return ModalAmplitude(t=np.asarray(solution.t, dtype=float), length=length, omega=omega,
                           slowness=slowness, modal=modal, deflection=modal * np.abs(shape))
+
+
+def _frozen_mode_amplitude(case, solution, f, fdot, length):
+    """``modal_amplitude`` of a beam with a tip body, in its frozen modes at each time."""
+    beam, n = case.system, f.shape[0]
+    omega, modal, shape = (np.empty(f.shape) for _ in range(3))
+    for k, L in enumerate(length):
+        omega[:, k], V = beam.frozen_modes(L, n)
+        project = V.T @ (np.eye(n) + beam.tip_terms(n, L)[0])
+        modal[:, k] = np.hypot(project @ f[:, k], project @ fdot[:, k] / omega[:, k])
+        shape[:, k] = np.abs(beam.displacement(V, L, beam.observed_xi))
+    slowness = np.abs(case.schedule.rate(solution.t) / length) / omega
+    return ModalAmplitude(t=np.asarray(solution.t, dtype=float), length=length, omega=omega,
+                          slowness=slowness, modal=modal, deflection=modal * shape)
 
 
 def _positive_vector(name, values):
@@ -158,12 +181,27 @@ def modal_frequency(case, t, n=None):
     model: ω_i² = C_ii(L) (Eq. 8c; Eq. 36c with T = 3 m_s Ω² L) plus the diagonal that the
     system's switches add to C, K0_ii - (L̈/L)(E_ii + j_i/L^p) (``axial_force_terms``; zero in
     the paper's model, where this is ``modal_amplitude``'s ω_i). ``n`` defaults to the case's.
+    With a tip body (``Beam.has_tip_body``) the shapes are coupled through its inertia 𝕄, and ω_i
+    are the frozen frequencies, ascending: Λ + K0 - (L̈/L)(E + j/L^p + H_N) with the mass matrix
+    I + 𝕄 (``Beam.tip_terms``), solved by scipy.linalg.eigh at each time.
     A ValueError if some ω_i² ≤ 0 (an axial compression beyond the stiffness of that mode)."""
     if not isinstance(case, Case):
         raise ValueError(f"case must be an appendage Case, got {case!r}")
     n = case.n if n is None else validation.count("n", n, 50)
     t = case.times(t)
     L = case.schedule.length(t)
+    if getattr(case.system, "has_tip_body", False):
+        square = _tip_body_square(case, t, L, n)
+    else:
+        square = _diagonal_square(case, t, L, n)
+    if np.any(square <= 0):
+        raise ValueError(f"the frozen stiffness of a mode is <= 0 (min ω² = {square.min():.3g} "
+                         "1/s²): the axial force exceeds it; there is no oscillation to measure")
+    return np.sqrt(square)
+
+
+def _diagonal_square(case, t, L, n):
+    """ω_i² of ``modal_frequency`` without a tip body: the diagonal of the frozen stiffness."""
     square = case.system.stiffness(L, n)
     if not case.system.is_paper_model:
         E, j, K0 = case.system.axial_force_terms(n)
@@ -171,10 +209,21 @@ def modal_frequency(case, t, n=None):
         relative = case.schedule.acceleration(t) / L
         square = (square + np.diag(K0)[:, None] - np.outer(np.diag(E), relative)
                   - np.outer(j, relative / L**p))
-    if np.any(square <= 0):
-        raise ValueError(f"the frozen stiffness of a mode is <= 0 (min ω² = {square.min():.3g} "
-                         "1/s²): the axial force exceeds it; there is no oscillation to measure")
-    return np.sqrt(square)
+    return square
+
+
+def _tip_body_square(case, t, L, n):
+    """ω_i² of ``modal_frequency`` with a tip body: the frozen eigenvalues, shape (n, len(t))."""
+    E, j, K0 = case.system.axial_force_terms(n)
+    _, p = case.system.stiffness_law(n)
+    relative = case.schedule.acceleration(t) / L
+    square = np.empty((n, len(t)))
+    for k, (length, r) in enumerate(zip(L, relative, strict=True)):
+        mass, *_, axial = case.system.tip_terms(n, length)
+        stiffness = (np.diag(case.system.stiffness(length, n)) + K0
+                     - r * (E + np.diag(j) / length**p + axial))
+        square[:, k] = eigh(stiffness, np.eye(n) + mass, eigvals_only=True)
+    return square
 
 
 def modal_oscillation(case, solution):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import validation
+from . import loads, validation
 from .analytical import bessel_arguments, closed_form
 from .asymptotics import ASYMPTOTIC_TOLERANCE, AsymptoticValidityWarning, large_argument_error
 from .casefile import MAX_POINTS, describe
@@ -98,7 +98,8 @@ def table(report):
     """The columns of the CSV: (header, 2-D array) at the evenly spaced output times, with t (s),
     L (m) and the deflections (m) of the solutions the case has: numerical (coupled Eq. 7 / 35),
     exact coupled (Eq. 29, square-linear case), exact uncoupled Bessel and asymptotic forms, or
-    for the square-linear case its uncoupled Eq. 31 (exact for Eq. 30: both forms at once)."""
+    for the square-linear case its uncoupled Eq. 31 (exact for Eq. 30: both forms at once); for
+    a beam, the root bending moment (N m) and shear (N) by force summation (``root_loads``)."""
     columns = {"t_s": report.t, "L_m": report.numerical.length,
                "numerical_m": report.numerical.deflection}
     comparison = report.comparison
@@ -109,7 +110,19 @@ def table(report):
         else:
             columns["bessel_m"] = report.bessel.deflection
             columns["asymptotic_m"] = comparison.asymptotic.deflection
-    return list(columns), np.column_stack(list(columns.values()))[report.rows]
+    values = np.column_stack(list(columns.values()))[report.rows]
+    if report.case.system.kind == "beam":
+        columns |= {"root_moment_Nm": None, "root_shear_N": None}
+        values = np.column_stack([values, *root_loads(report)])
+    return list(columns), values
+
+
+def root_loads(report, way="summation"):
+    """The beam's root bending moment (N m) and shear (N) at the CSV's output times, by force
+    summation or from the curvature (``Solution.root_loads``, ``appendage.loads``)."""
+    numerical, rows = report.numerical, report.rows
+    return loads.root_loads(report.case, numerical.t[rows], numerical.f[:, rows],
+                            numerical.fdot[:, rows], way)
 
 
 def summary(report):
@@ -140,6 +153,8 @@ def summary(report):
     amplitude = modal_amplitude(case, numerical)
     lines += _growth(report, amplitude)
     lines += _checks(report, omega, amplitude)
+    if case.system.kind == "beam":
+        lines += _root_lines(report)
     lines.append("")
     lines += [in_file_terms(line) for line in _validity(report, nu, z)]
     return "\n".join(_wrap(line) for line in lines) + "\n"
@@ -189,10 +204,16 @@ def _growth(report, amplitude):
     else:   # a node at the observed point: its amplitude there is round-off
         a, place = largest[mode], f"its antinodes (a node at the {case.system.observed_place})"
     exponent, law = case.system.amplitude_exponent, case.system.amplitude_law
+    expected, law = (L[-1] / L[0]) ** exponent, f"the {law} law"
+    bare = not (getattr(case.system, "has_tip_body", False)
+                or getattr(case.system, "damping_ratio", 0.0))
+    if not bare and mode == 0:
+        expected = _adiabatic_growth(case, numerical)
+        law = "the adiabatic law with the tip body and damping"
     lines = [f"amplitude of mode {mode + 1} at {place}: {a[0]:.4g} m "
              f"at L = {L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth "
-             f"x{a[-1] / a[0]:.4g}; the {law} law gives x{(L[-1] / L[0]) ** exponent:.4g}"]
-    if np.all(a > 0):
+             f"x{a[-1] / a[0]:.4g}; {law} gives x{expected:.4g}"]
+    if np.all(a > 0) and bare:
         fit = fit_exponent(L, a)
         lines.append(f"fitted exponent of that amplitude against L: {fit.exponent:.4f} "
                      f"(law {exponent:g}; largest departure from the fitted power law "
@@ -203,6 +224,18 @@ def _growth(report, amplitude):
                      f"abs(L̇/L) ≪ ω; here abs(L̇/L)/ω of mode {mode + 1} reaches "
                      f"{slowness:.3g} (above {SLOW:g}), so its growth and exponent are rough")
     return lines
+
+
+def _adiabatic_growth(case, numerical):
+    """The first mode's tip amplitude at the end over that at the start in the adiabatic law of a
+    beam with a tip body (``studies.tip_body.tip_amplitude``: L^(1/2) bare, towards L^(3/4) for a
+    heavy tip) and damped, times exp(-∫ζω_1 dt), ω_1 the frozen frequency (``modal_frequency``)."""
+    from .studies.tip_body import tip_amplitude
+
+    beam, L = case.system, numerical.length
+    omega = modal_frequency(case, numerical.t)[0]
+    decay = np.exp(-beam.damping_ratio * np.trapezoid(omega, numerical.t))
+    return float(tip_amplitude(beam, np.array([L[0], L[-1]]))[-1] * decay)
 
 
 _NODE = 1e-9
@@ -217,6 +250,24 @@ def _antinode_amplitude(case, amplitude):
     n = amplitude.modal.shape[0]
     peaks = np.array([np.abs(case.system.shape(i, xi)).max() for i in range(1, n + 1)])
     return amplitude.modal * amplitude.length ** case.system.length_exponent * peaks[:, None]
+
+
+def _root_lines(report):
+    """The peaks of the root bending moment and shear (force summation, at the CSV's times), and
+    how far the curvature's values, EI u_yy(0) and -EI u_yyy(0), are from them: a measure of the
+    truncation in n (the summation converges faster)."""
+    t = report.numerical.t[report.rows]
+    L = report.numerical.length[report.rows]
+    summed, curved = root_loads(report), root_loads(report, "curvature")
+    lines = []
+    for name, unit, x, y in zip(("moment", "shear"), ("N m", "N"), summed, curved, strict=True):
+        k = int(np.abs(x).argmax())
+        peak = abs(x[k])
+        gap = f"{100 * np.abs(x - y).max() / peak:.2g} %" if peak > 0 else "0"
+        lines.append(f"peak root {name} {peak:.4g} {unit} at t = {t[k]:.4g} s (L = {L[k]:.4g} m), "
+                     f"by force summation; from the curvature it differs by up to {gap} of that "
+                     f"peak (truncation in n)")
+    return lines
 
 
 def _checks(report, omega, amplitude):
@@ -244,7 +295,10 @@ def _checks(report, omega, amplitude):
         lines.append(f"mode {i + 1} starts at rest but the coupling excites it to "
                      f"{share[i]:.4g} m at the {case.system.observed_place} "
                      f"({100 * share[i] / u.max():.3g} % of the peak)")
-    moving = case.started | (share > 0.01 * u.max())
+    # a mode moves if it reaches 1 % of the peak where its shape is largest (a mode started at a
+    # node of the observed point counts; a shape started at round-off share, as a tip body's
+    # frozen mode starts its higher shapes, does not)
+    moving = _antinode_amplitude(case, amplitude).max(axis=1) > 0.01 * u.max()
     fastest = float(omega[moving].max())
     per_period = 2 * np.pi / (fastest * case.t_end / (len(report.rows) - 1))
     if per_period < 10:
