@@ -9,7 +9,7 @@ SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
 .PHONY: book test test-without-browser python chromium tex tex-packages lint unit notebooks \
-	book-from-outputs browser pdf portability benchmark validate clean
+	book-from-outputs browser pdf portability benchmark benchmarks-data validate clean
 
 # Nothing here sets a BLAS variable: the pages and tests pass with any kernel and thread count
 # (make portability), and the package limits BLAS threads itself where that is faster.
@@ -109,3 +109,7 @@ validate: $(BIN)/.installed
 
 clean:
 	rm -rf _build .pytest_cache
+
+# The benchmarks' reference solutions, src/appendage/benchmark_data/*.csv (a few minutes)
+benchmarks-data: $(BIN)/.installed
+	nice -n 10 $(BIN)/python -m appendage.benchmark

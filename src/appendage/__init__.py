@@ -47,6 +47,11 @@ Closed forms and their validity
     threshold_argument     z* below which that error exceeds a tolerance (10 %)
     AsymptoticValidityWarning  uncoupled(form="asymptotic") ran below z* for some mode
 
+Benchmarks for other codes
+    score                  another code's deflection history scored on a benchmark problem
+                           (problems and references: appendage.benchmark; the scorer:
+                           appendage.scoring)
+
 Comparisons (for figures)
     compare                one case solved every way the paper does, on the grids of Figs. 2-5
 
@@ -70,6 +75,7 @@ from .numerical import integrate, square_exact
 from .paper import CASE_NAMES, paper_case
 from .report import Report, simulate, summary, write
 from .schedules import Exponential, SquareLinear, Uniform
+from .scoring import score
 from .shapes import cantilever_roots, cantilever_shape, string_shape
 from .systems import Beam, System, Tether
 
@@ -84,6 +90,6 @@ __all__ = [
     "Report", "Solution", "SquareLinear", "System", "Tether", "Uniform",
     "beam_matrices", "bessel_arguments", "cantilever_roots", "cantilever_shape", "closed_form",
     "compare", "integrate", "large_argument_error", "modes_from_deflection", "modes_from_shape",
-    "paper_case", "read_case", "simulate", "square_exact", "string_shape", "summary",
+    "paper_case", "read_case", "score", "simulate", "square_exact", "string_shape", "summary",
     "tether_matrices", "threshold_argument", "uncoupled", "write",
 ]

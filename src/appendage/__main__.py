@@ -4,6 +4,9 @@
 file's keys: ``appendage.casefile``) and writes the deflection history as CSV, a figure (PNG, SVG,
 PDF) and a text summary; ``--paper NAME`` does the same for one of the paper's cases.
 ``python -m appendage figures --out DIR`` writes Figs. 2-5 as PNG, SVG and PDF;
+``python -m appendage score PROBLEM RESULT.csv [--tolerance X] [--model full|paper]`` scores
+another code's deflection history against a benchmark's references (``appendage.scoring``): exit
+code 0 if it agrees with the model within the tolerance, 1 if not.
 ``python -m appendage --version`` prints the package's version. Progress bars appear on a
 terminal only; errors are one line on stderr with exit code 2, warnings one line each.
 """
@@ -52,10 +55,13 @@ def _check_directory(out):
 
 def _parser():
     from . import __version__
+    from .benchmark import MODELS, PROBLEMS
     from .paper import CASE_NAMES
+    from .scoring import TOLERANCE
 
     parser = _Parser(prog=PROG, description="Vibrations of deploying appendages: the paper's "
-                     "figures, or a simulation of your own beam or tether.")
+                     "figures, a simulation of your own beam or tether, or a score of your own "
+                     "code on a benchmark.")
     parser.add_argument("--version", action="version", version=f"appendage {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     figures = commands.add_parser("figures", help="write fig2..fig5 (PNG, SVG, PDF) to a directory")
@@ -78,7 +84,31 @@ def _parser():
     simulate.add_argument("--out", type=Path, default=Path("."),
                           help="the directory to write to (created, once the case is read, if "
                                "missing; default .)")
+    score = commands.add_parser(
+        "score", help="score your code's result on a benchmark problem",
+        description="Score a deflection history (CSV with the header t_s,deflection_m: the tip "
+                    "of a beam, the midpoint of a tether, in s and m, over the problem's whole "
+                    "run) against the problem's references in the paper's model and the full "
+                    "one. Prints the largest, RMS, envelope and phase errors against each; exit "
+                    "code 0 if the result agrees with --model within --tolerance (relative to "
+                    "the peak, plus the reference's uncertainty), 1 if not, 2 if the file cannot "
+                    "be scored. The problems: appendage.benchmark.")
+    score.add_argument("problem", choices=PROBLEMS, help="the benchmark problem")
+    score.add_argument("result", type=Path, help="your result (CSV: t_s,deflection_m)")
+    score.add_argument("--tolerance", type=float, default=TOLERANCE,
+                       help=f"largest error relative to the peak that passes (default "
+                            f"{TOLERANCE:g})")
+    score.add_argument("--model", choices=MODELS, default="full",
+                       help="the model the result must agree with (default full)")
     return parser
+
+
+def _score(args):
+    from .scoring import report, score
+
+    result = score(args.problem, args.result, args.tolerance, args.model)
+    sys.stdout.write(report(result))
+    return 0 if result.passed else 1
 
 
 def _figures(args):
@@ -148,11 +178,11 @@ def main(argv=None):
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning
-            {"figures": _figures, "simulate": _simulate}[args.command](args)
+            code = {"figures": _figures, "simulate": _simulate, "score": _score}[args.command](args)
     except (ValueError, OSError, RuntimeError, ArithmeticError) as error:
         print(f"{PROG}: error: {_one_line(error)}", file=sys.stderr)
         return 2
-    return 0
+    return code or 0
 
 
 if __name__ == "__main__":
