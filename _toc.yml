@@ -10,6 +10,7 @@ chapters:
   - file: book/amplitude-laws
   - file: book/fast
   - file: book/own
+  - file: book/benchmarks
   - file: book/errata
   - file: book/reproduce
   - file: book/api
