@@ -103,7 +103,7 @@ def test_command_line_exit_codes(tmp_path, capsys):
     ("missing", "the columns must be t_s,deflection_m"),
     ("misnamed", "the columns must be t_s,deflection_m"),
     ("decreasing", "t_s must increase strictly"),
-    ("nan", "deflection_m is not a finite number in row 5"),
+    ("nan", "deflection_m is not a finite number in data row 5"),
     ("short", "t_s covers"),
     ("millimetres", "is it in metres?"),
     ("milliseconds", "is it in seconds?"),

@@ -23,7 +23,6 @@ every problem's file (``make benchmarks-data``).
 import json
 import math
 import platform
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -239,11 +238,6 @@ def read(path):
 def load(name):
     """The committed reference of the problem ``name``."""
     return read(problem(name).reference_path)
-
-
-def case_text(name):
-    """The case file of the problem ``name``, parsed (a dict of its tables)."""
-    return tomllib.loads(problem(name).path.read_text(encoding="utf-8"))
 
 
 def regenerate(names=None, directory=DATA):

@@ -85,13 +85,13 @@ def check_result(columns, where="result"):
     for name, x in zip(COLUMNS, (t, u), strict=True):
         bad = np.nonzero(~np.isfinite(x))[0]
         if bad.size:
-            raise ValueError(f"{where}: {name} is not a finite number in row {bad[0] + 1} "
+            raise ValueError(f"{where}: {name} is not a finite number in data row {bad[0] + 1} "
                              f"({x[bad[0]]})")
     step = np.nonzero(np.diff(t) <= 0)[0]
     if step.size:
         k = step[0]
-        raise ValueError(f"{where}: t_s must increase strictly, but row {k + 2} ({t[k + 1]:g} s) "
-                         f"follows {t[k]:g} s")
+        raise ValueError(f"{where}: t_s must increase strictly, but data row {k + 2} "
+                         f"({t[k + 1]:g} s) follows {t[k]:g} s")
     return t, u
 
 
@@ -249,7 +249,7 @@ def report(s):
              f"result: {s.samples} samples; its own interpolation error about "
              f"{_figure(s.interpolation)} of its peak",
              f"{'model':<6} {'largest':>9} {'RMS':>9} {'envelope':>9} {'phase rad':>9} "
-             f"{'reference':>9}"]
+             f"{'ref. unc.':>9}"]
     for m, x in s.models.items():
         lines.append(f"{m:<6} {_figure(x.largest):>9} {_figure(x.rms):>9} "
                      f"{_figure(x.envelope):>9} {_figure(x.phase):>9} "
