@@ -104,17 +104,17 @@ PROBLEMS = {p.name: p for p in (
     Problem("tether", "exponential retrieval of the paper's tether", "Table 2; the tension's "
             "weight, reeling and orbit terms", TETHER_FULL, 20, 2001,
             "the paper, Tables 1 and 2"),
-    Problem("soft-decelerating", "decelerating deployment of a soft beam", "a tension large "
-            "against the soft beam's stiffness", BEAM_FULL, 16, 2001,
+    Problem("soft-decelerating", "decelerating deployment of a soft beam", "the axial force a "
+            "tension, felt by a soft beam", BEAM_FULL, 16, 2001,
             "EXUDYN's run square_linear (validation/)"),
     Problem("soft-fast", "fast exponential deployment of a soft beam", "abs(L̇/L)/ω₁ up to 1; "
             "past the buckling length", BEAM_FULL, 16, 2001,
             "EXUDYN's run exponential_0.1 (validation/)"),
     Problem("retraction", "exponential retraction of a soft beam", "a shortening beam, the "
-            "vibration growing", BEAM_FULL, 16, 2001, "this page"),
+            "axial force a compression", BEAM_FULL, 16, 2001, "new: appendage.benchmark"),
     Problem("tether-fast", "fast exponential retrieval of the paper's tether", "a reeling "
-            "acceleration that lowers the tension by a third", TETHER_FULL, 20, 2001,
-            "this page"),
+            "acceleration that lowers the tension by a quarter", TETHER_FULL, 20, 2001,
+            "new: appendage.benchmark"),
 )}
 """The benchmark problems by name (a tip-body problem joins them when ``Beam`` has a tip body:
 its ``tip_body`` then holds the body's mass and inertia)."""
