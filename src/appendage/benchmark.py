@@ -31,6 +31,7 @@ import scipy
 from scipy.interpolate import CubicSpline
 
 from .casefile import STEPPED_COST, clock, read_case
+from .cases import Case
 from .envelopes import phase_times
 from .numerical import integrate, square_exact
 from .schedules import SquareLinear
@@ -49,9 +50,10 @@ EXTRA_MODES = 4
 """The truncation estimate compares ``Problem.modes`` with this many fewer modes."""
 
 MARGIN = 2.0
-"""The uncertainty is this multiple of the sum of the three differences (each a bound on one error
-of the reference, measured on the coarser of two solutions, so that the finer one's error is
-smaller still; the margin covers what a difference of two estimates misses)."""
+"""The uncertainty is this multiple of the sum of the three differences, each an estimate of one
+error of the reference: the truncation's an overestimate (the reference has the more modes), the
+step control's the reference's own (against a solution at a hundredth of its rtol), the route's
+both integrators' errors together; the margin covers what a difference of two solutions misses."""
 
 DOP853_BUDGET = 4e5
 """Most evaluations spent on the DOP853 check (``casefile.STEPPED_COST``'s estimate, Φ_n times
@@ -159,7 +161,7 @@ def _check(case, t, n):
     """(name, deflection) of the independent route: Eq. 29 for a square-linear beam, else DOP853
     if it fits ``DOP853_BUDGET``, else (reason, None)."""
     if isinstance(case.schedule, SquareLinear) and case.system.kind == "beam":
-        padded = type(case)(case.system, case.schedule, *case.initial_state(n), case.t_end)
+        padded = Case(case.system, case.schedule, *case.initial_state(n), case.t_end)
         return "Eq. 29 (square_exact)", square_exact(padded, t).deflection
     cost = _dop853_evaluations(case, n)
     if cost > DOP853_BUDGET:
