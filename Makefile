@@ -112,4 +112,4 @@ clean:
 
 # The benchmarks' reference solutions, src/appendage/benchmark_data/*.csv (a few minutes)
 benchmarks-data: $(BIN)/.installed
-	nice -n 10 $(BIN)/python -m appendage.benchmark
+	nice -n 10 $(BIN)/python -c 'from appendage.benchmark import regenerate; print(*regenerate(), sep="\n")'

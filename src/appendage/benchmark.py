@@ -251,8 +251,3 @@ def regenerate(names=None, directory=DATA):
         write(reference(problem(name)), path)
         paths.append(path)
     return paths
-
-
-if __name__ == "__main__":
-    for written in regenerate():
-        print(written)
