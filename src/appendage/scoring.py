@@ -149,9 +149,9 @@ def check_span(p, ref, t, u, tolerance, where="result"):
 class ModelScore:
     """The result against one model, relative to the model's peak: ``largest`` and ``rms``
     errors; ``envelope`` (the largest change of the envelope, a fraction) and ``phase`` (the
-    largest phase error, rad of mode 1, positive when the result runs ahead), both averaged over
-    2π of mode 1's phase; the reference's ``uncertainty``; ``agrees`` (largest within the tolerance
-    plus the uncertainty)."""
+    largest phase error, rad of mode 1, either sign), both averaged over 2π of mode 1's phase
+    first (NaN where not measurable, ``envelope_phase``); the reference's ``uncertainty``;
+    ``agrees`` (largest within the tolerance plus the uncertainty)."""
 
     largest: float
     rms: float
