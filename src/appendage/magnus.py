@@ -245,37 +245,58 @@ class _Step:
         x_b = _exp_times(omega1 + omega2, self.z_a)
         self.q_b = (V @ (growth * x_b)).real
         self.estimate = np.abs(problem.weights * (V @ (growth * (omega2 @ self.z_a)))).max()
-        self.defect = x_b - self.z_a - omega1 @ self.z_a
+        self.defect = x_b - _exp_times(omega1, self.z_a)
 
     def dense(self, problem, t):
-        """The states at times t inside the step, x(u) = (I + Ω1(u)) x(0) + u δ with the partial
-        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv.
+        """The states at times t inside the step, x(u) = exp(Ω1(u)) x(0) + u δ with the partial
+        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv; exp(Ω1(u)) by its
+        Taylor series on the vectors (``_omega1_rows``), which stops when a term falls below 1e-17
+        of x(0).
 
-        For |θ_ab| ≥ 1, ψ_j = e^(θu) Q_j(u) - Q_j(0), Q_j(v) = Σ_i (-1)^i j!/(j-i)! (v - 1/2)^(j-i)
-        θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) x(0) costs four (m × N) by
-        (N × N) products; for |θ| < 1 (a mode with itself) a series in θ (``_close_weights``).
-        δ = x(1) - (I + Ω1(1)) x(0) carries the dropped Ω2(u) + Ω1(u)²/2 linearly in u (halves the
-        dense error, measured)."""
+        δ = x(1) - exp(Ω1(1)) x(0) carries the dropped Ω2(u) linearly in u, so that the dense
+        error is of the size of Ω2, which the step's estimate bounds. (The first-order
+        x(u) = (I + Ω1(u)) x(0) drops Ω1(u)²/2 as well, uncontrolled: measured 6e3 rtol inside
+        the steps of a long retraction whose step ends were within 7 rtol.)"""
         u = problem.stretch(self.t_a, t) / self.h
         grow = np.exp(np.outer(u * self.h, self.lam))                  # e^(u h λ_b), (m, N)
+        omega1 = self._omega1_rows(u, grow)
+        z = np.broadcast_to(self.z_a, grow.shape).astype(complex)
+        term = z
+        for k in range(1, 30):
+            term = omega1(term) / k
+            z = z + term
+            if np.abs(term).max() <= 1e-17 * np.abs(self.z_a).max():
+                break
+        z = z + u[:, None] * self.defect[None, :]
+        return (grow * z) @ self.V.T
+
+    def _omega1_rows(self, u, grow):
+        """The function Y -> the rows Ω1(u_i) Y_i, Y of shape (m, N), for the partial Ω1(u).
+
+        For |θ_ab| ≥ 1, ψ_j = e^(θu) Q_j(u) - Q_j(0), Q_j(v) = Σ_i (-1)^i j!/(j-i)! (v - 1/2)^(j-i)
+        θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) Y costs five (m × N) by
+        (N × N) products; for |θ| < 1 (a mode with itself) a series in θ (``_close_weights``)."""
         close = np.abs(self.theta) < 1.0
         with np.errstate(divide="ignore", invalid="ignore"):
             inverse = np.where(close, 0.0, 1.0 / self.theta)
-        w = np.zeros_like(grow)
-        for p in range(_NODES):
-            H = sum((-1.0) ** (j - p) * factorial(j) / factorial(p) * self.D[j]
-                    * inverse ** (j - p + 1) for j in range(p, _NODES)) * self.z_a
-            w += np.outer((u - 0.5) ** p, np.ones(len(self.lam))) * (grow @ H.T)
-            w -= (-0.5) ** p * H.sum(axis=1)[None, :] * grow
-        w /= grow
+        H = [sum((-1.0) ** (j - p) * factorial(j) / factorial(p) * self.D[j]
+                 * inverse ** (j - p + 1) for j in range(p, _NODES)) for p in range(_NODES)]
+        at_start = sum((-0.5) ** p * H[p] for p in range(_NODES))
+        powers = [(u - 0.5)[:, None] ** p for p in range(_NODES)]
         a, b = np.nonzero(close)
-        if a.size:
-            theta = self.theta[a, b]
-            weights = _close_weights(u, theta, self.D[:, a, b])
-            np.add.at(w.T, a, (weights * self.z_a[b] * np.exp(theta / 2.0)).T)
-        # The dropped Ω2(u) and Ω1(u)²/2, known at u = 1, spread linearly over the step.
-        z = self.z_a + self.h * w + u[:, None] * self.defect[None, :]
-        return (grow * z) @ self.V.T
+        theta = self.theta[a, b]
+        pairs = (_close_weights(u, theta, self.D[:, a, b]) * np.exp(theta / 2.0)
+                 if a.size else None)
+
+        def rows(Y):
+            moved = grow * Y
+            w = sum(powers[p] * (moved @ H[p].T) for p in range(_NODES)) / grow
+            w = w - Y @ at_start.T
+            if pairs is not None:
+                np.add.at(w.T, a, (pairs * Y[:, b]).T)
+            return self.h * w
+
+        return rows
 
 
 class _Problem:
