@@ -69,6 +69,9 @@ MAX_LOG_STEP = 0.5
 MAX_CONDITION = 1e6
 """Largest condition number of the frozen matrix's eigenvector basis accepted."""
 
+_SLIVER = 1e-6
+"""A step that would leave less than this fraction of itself before t_end is stretched to it."""
+
 MAX_STEPS = 20_000
 """Accepted steps after which the integration gives up."""
 
@@ -244,8 +247,18 @@ class _Step:
         growth = np.exp(self.h * lam)
         x_b = _exp_times(omega1 + omega2, self.z_a)
         self.q_b = (V @ (growth * x_b)).real
-        self.estimate = np.abs(problem.weights * (V @ (growth * (omega2 @ self.z_a)))).max()
+        self.estimate = np.abs(problem.weights(t_b) * (V @ (growth * (omega2 @ self.z_a)))).max()
         self.defect = x_b - _exp_times(omega1, self.z_a)
+
+    def dense_error(self, problem):
+        """The error of the dense output in the middle of the step (t, not s): its difference
+        from the end of a step over the first half, in the weights of ``problem.weights``."""
+        middle = 0.5 * (self.t_a + self.t_b)
+        half = _Step(problem, self.t_a, middle, self.q_a)
+        if half.failed:
+            return np.inf
+        dense = self.dense(problem, np.array([middle]))[0].real
+        return np.abs(problem.weights(middle) * (dense - half.q_b)).max()
 
     def dense(self, problem, t):
         """The states at times t inside the step, x(u) = exp(Ω1(u)) x(0) + u δ with the partial
@@ -306,10 +319,18 @@ class _Problem:
         self.coefficients = case.system.coefficients(n, case.schedule)
         k, self.p = case.system.stiffness_law(n)
         self.root_k = np.sqrt(k)
-        self.weights = np.concatenate([1.0 / self.root_k, 1.0 / self.root_k])
-        """Displacement units: the error of f_i and of (df/ds)_i / √k_i."""
         self.schedule = case.schedule
+        self.L0 = case.schedule.L0
+        self.length_exponent = case.system.length_exponent
         self.n = n
+
+    def weights(self, t):
+        """The weights of the state at time t in which the error is measured: displacement
+        units, f_i and (df/ds)_i / √k_i, times (L/L0)^e where that exceeds 1 (e of u = L^e Σ f_i
+        φ_i: a retracting beam), so that both f and the deflection are held to rtol."""
+        L = self.schedule.relative_rates(np.asarray(t, dtype=float))[0]
+        growth = max(1.0, float((L / self.L0) ** self.length_exponent))
+        return np.concatenate([growth / self.root_k, growth / self.root_k])
 
     def stretch(self, t_a, t):
         """s(t) - s(t_a) = ∫_(t_a)^t L^(-p/2) dt by Gauss-Legendre quadrature, t an array."""
@@ -364,13 +385,14 @@ def _integrate(case, t, n, rtol, reached):
     problem = _Problem(case, n)
     f0, fdot0 = case.initial_state(n)
     q = problem.to_state(0.0, f0, fdot0)
-    scale = max(np.abs(problem.weights * q).max(), np.finfo(float).tiny)
+    scale = max(np.abs(problem.weights(0.0) * q).max(), np.finfo(float).tiny)
     schedule, t_end = case.schedule, t[-1]
     L0, rate0, _ = schedule.relative_rates(np.array(0.0))
     dt = min(t_end, 0.05 / abs(rate0)) if rate0 != 0 else t_end
     t_a, steps, attempts, failure = 0.0, [], 0, None
     while t_a < t_end:
-        dt = min(dt, t_end - t_a)
+        if dt >= (1.0 - _SLIVER) * (t_end - t_a):   # no sliver of rounding left at the end
+            dt = t_end - t_a
         L_a = schedule.relative_rates(np.array(t_a))[0]
         while abs(np.log(schedule.relative_rates(np.array(t_a + dt))[0] / L_a)) > MAX_LOG_STEP:
             dt /= 2.0
@@ -380,15 +402,18 @@ def _integrate(case, t, n, rtol, reached):
                        f"modal frequencies to be fast against L̇/L; try method='DOP853')")
             break
         attempts += 1
-        step = _Step(problem, t_a, t_a + dt, q)
+        step = _Step(problem, t_a, t_end if dt == t_end - t_a else t_a + dt, q)
         if step.failed:
             dt /= 2.0
             continue
         error = step.estimate / scale
         if error <= rtol:
+            attempts += 1
+            error = max(error, step.dense_error(problem) / scale)
+        if error <= rtol:
             steps.append(step)
-            t_a, q = t_a + dt, step.q_b
-            scale = max(scale, np.abs(problem.weights * q).max())
+            t_a, q = step.t_b, step.q_b
+            scale = max(scale, np.abs(problem.weights(t_a) * q).max())
             reached(t_a)
         dt *= min(2.0, max(0.2, 0.9 * (rtol / max(error, 1e-300)) ** 0.25))
     done = t[t <= t_a] if steps else t[t == 0.0]
