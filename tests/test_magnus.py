@@ -149,7 +149,8 @@ def test_a_mode_through_critical_damping():
     assert epsilon[0] < np.sqrt(k[0]) < epsilon[1]
     t = np.linspace(0.0, 4.0, 201)
     reference = ap.integrate(case, t, rtol=1e-12)
-    assert relative(ap.integrate(case, t, method="magnus", rtol=1e-9).f, reference.f) < 1e-7
+    f, _, _, _, failure = magnus.magnus(case, t, 1, 1e-9)   # integrate would hand it to DOP853
+    assert failure is None and relative(f, reference.f) < 1e-7
 
 
 def test_gives_up_with_a_clear_error(monkeypatch):

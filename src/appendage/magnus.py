@@ -49,10 +49,12 @@ Runge-Kutta/BDF methods that resolve every period); it is written here from scip
 expm and scipy.special's Gauss-Legendre nodes.
 """
 
+import warnings
 from functools import cache
 from math import factorial
 
 import numpy as np
+from scipy.integrate import quad
 from scipy.linalg import eig, expm
 from scipy.special import roots_legendre
 from threadpoolctl import threadpool_limits
@@ -68,6 +70,36 @@ MAX_LOG_STEP = 0.5
 
 MAX_CONDITION = 1e6
 """Largest condition number of the frozen matrix's eigenvector basis accepted."""
+
+MAX_SLOWNESS = 1.0
+"""Largest slowness abs(L̇/L)/ω_1 over the run (``slowness``) at which ``integrate`` uses this
+integrator; above it, DOP853 (see ``numerical.integrate``)."""
+
+ROUND_OFF = float(np.finfo(float).eps)
+"""ε of double precision: the relative round-off of a phase."""
+
+
+class ErrorControlWarning(RuntimeWarning):
+    """The integrator ran where its error control does not hold: the round-off of the phase
+    exceeds rtol, or the slow terms are not slow and DOP853 would take too long."""
+
+
+def slowness(case, t_end):
+    """The largest abs(L̇/L)/ω_1 over [0, ``t_end``] (ω_1 = √k_1 L^(-p/2), the bare frequency of
+    mode 1): a power of L under each law, so the larger of its values at the two ends."""
+    k, p = case.system.stiffness_law(1)
+    L, rate, _ = case.schedule.relative_rates(np.array([0.0, t_end]))
+    return float((np.abs(rate) * L ** (p / 2.0)).max() / np.sqrt(k[0]))
+
+
+def phase(case, t_end, n):
+    """Φ_n = √k_n ∫ L^(-p/2) dt over [0, ``t_end``] (rad): the bare phase of mode ``n``, by
+    scipy.integrate.quad (for a cost estimate)."""
+    k, p = case.system.stiffness_law(n)
+    s, _ = quad(lambda t: case.schedule.relative_rates(t)[0] ** (-p / 2.0), 0.0, t_end,
+                limit=200)
+    return float(np.sqrt(k[-1]) * s)
+
 
 _SLIVER = 1e-6
 """A step that would leave less than this fraction of itself before t_end is stretched to it."""
@@ -416,6 +448,12 @@ def _integrate(case, t, n, rtol, reached):
             scale = max(scale, np.abs(problem.weights(t_a) * q).max())
             reached(t_a)
         dt *= min(2.0, max(0.2, 0.9 * (rtol / max(error, 1e-300)) ** 0.25))
+    turned = sum(step.h * np.abs(step.lam.imag).max() for step in steps)
+    if ROUND_OFF * turned > rtol:
+        warnings.warn(f"method='magnus' at rtol = {rtol:g}: the fastest mode turned through "
+                      f"{turned:.3g} rad, whose round-off ({ROUND_OFF:.2g} times it, "
+                      f"{ROUND_OFF * turned:.2g}) exceeds rtol; the error may too",
+                      ErrorControlWarning, stacklevel=4)
     done = t[t <= t_a] if steps else t[t == 0.0]
     states = _dense(problem, steps, done, q_initial=problem.to_state(0.0, f0, fdot0))
     f, fdot = problem.from_states(done, states)

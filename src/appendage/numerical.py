@@ -1,5 +1,7 @@
 """The coupled Eq. 7 (beam) / Eq. 35 (tether) integrated numerically, and Eq. 29 exactly."""
 
+import warnings
+
 import numpy as np
 import scipy.integrate
 from scipy.integrate import solve_ivp
@@ -7,7 +9,7 @@ from scipy.linalg import eig, solve
 
 from . import validation
 from .cases import IntegrationError, Solution
-from .magnus import magnus
+from .magnus import MAX_SLOWNESS, ErrorControlWarning, magnus, phase, slowness
 from .progress import time_bar
 from .schedules import SquareLinear
 from .systems import Beam
@@ -26,6 +28,14 @@ SOLVE_IVP_RTOL = (100 * np.finfo(float).eps, 1e-2)
 a warning, so a smaller rtol would not be honoured."""
 
 _IMPLICIT = ("Radau", "BDF", "LSODA")
+
+FALLBACK_RTOL = 1e-2
+"""DOP853 in place of method="magnus" runs at this fraction of the rtol asked (at least
+``SOLVE_IVP_RTOL[0]``): its global error grows to tens of its rtol."""
+
+FALLBACK_PHASE = 1e5
+"""Largest phase Φ_n (rad) of the fastest mode over which method="magnus" falls back to DOP853
+(about 4e6 evaluations at 40 a radian; beyond, it keeps the Magnus integrator and warns)."""
 
 
 def rtol_range(method):
@@ -71,14 +81,20 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=
         return Solution.of(case, t, f0[:, None], fdot0[:, None], evaluations=0, method=method,
                            rtol=rtol, steps=0, status=0, message=_SUCCESS)
     with time_bar(progress, t[-1], f"integrating ({method}, n = {n})") as reached:
-        if method == "magnus":
+        fallback = _fallback(case, t[-1], n, rtol) if method == "magnus" else None
+        if fallback is not None:
+            inner, note = fallback
+            f, fdot, steps, evaluations, failure = _solve_ivp(case, t, f0, fdot0, "DOP853",
+                                                              inner, None, reached)
+        elif method == "magnus":
             f, fdot, steps, evaluations, failure = magnus(case, t, n, rtol, reached)
         else:
             f, fdot, steps, evaluations, failure = _solve_ivp(case, t, f0, fdot0, method, rtol,
                                                               atol, reached)
     diagnostics = dict(method=method, rtol=rtol, steps=steps, evaluations=evaluations)
     if failure is None:
-        return Solution.of(case, t, f, fdot, status=0, message=_SUCCESS, **diagnostics)
+        message = _SUCCESS if fallback is None else f"{note} {_SUCCESS}"
+        return Solution.of(case, t, f, fdot, status=0, message=message, **diagnostics)
     reached_t = t[:f.shape[1]]
     finite = np.all(np.isfinite(f)) and np.all(np.isfinite(fdot))
     partial = Solution.of(case, reached_t, f, fdot, status=-1, message=failure,
@@ -89,6 +105,27 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=
 
 _SUCCESS = "The solver successfully reached the end of the integration interval."
 """The message of a successful integration (solve_ivp's own)."""
+
+
+def _fallback(case, t_end, n, rtol):
+    """(DOP853's rtol, the note for the message) if method="magnus" should hand ``case`` to DOP853
+    (its slowness above ``MAX_SLOWNESS``, its phase Φ_n within ``FALLBACK_PHASE``), else None;
+    warns (``ErrorControlWarning``) if the slowness is too high and the phase too long."""
+    sigma = slowness(case, t_end)
+    if sigma <= MAX_SLOWNESS:
+        return None
+    turns = phase(case, t_end, n)
+    if turns > FALLBACK_PHASE:
+        warnings.warn(f"method='magnus': abs(L̇/L)/ω_1 reaches {sigma:.3g}, above "
+                      f"{MAX_SLOWNESS:g}, where its error control does not hold, and mode {n} "
+                      f"turns through {turns:.3g} rad, beyond the {FALLBACK_PHASE:g} over which "
+                      f"it would hand over to DOP853: the error may exceed rtol",
+                      ErrorControlWarning, stacklevel=3)
+        return None
+    inner = max(FALLBACK_RTOL * rtol, SOLVE_IVP_RTOL[0])
+    return inner, (f"DOP853 at rtol {inner:.3g} in place of method='magnus': abs(L̇/L)/ω_1 "
+                   f"reaches {sigma:.3g}, above {MAX_SLOWNESS:g}, where the Magnus integrator's "
+                   f"error control does not hold.")
 
 
 def _counting(base):
