@@ -62,6 +62,9 @@ from threadpoolctl import threadpool_limits
 _NODES = 4
 """Gauss-Legendre nodes per step at which the coefficients are evaluated (a cubic fit of M)."""
 
+_DENSE_NODES = 6
+"""Nodes of the fit of M behind the dense output of a step (a quintic)."""
+
 _CLOCK_NODES = 12
 """Gauss-Legendre nodes for s = ∫ L^(-p/2) dt over a step (|Δ ln L| ≤ MAX_LOG_STEP): round-off."""
 
@@ -232,13 +235,13 @@ def _close_weights(u, theta, D):
     """Σ_j D_j ψ_j(θ; u) e^(-θ/2) for pairs with |θ| < 1, shape (m, pairs), from
     ψ_j = e^(θ/2) Σ_k θ^k/k! [c^(j+k+1) - (-1/2)^(j+k+1)] / (j + k + 1), c = u - 1/2: a product
     of the powers of c (m × I) with coefficients (I × pairs)."""
-    top = _NODES + _POWER_TERMS
+    top = len(D) + _POWER_TERMS
     i = np.arange(1, top + 1)
     powers = (u - 0.5)[:, None] ** i - (-0.5) ** i                     # (m, I)
     k = np.arange(_POWER_TERMS)[:, None]
     series = theta[None, :] ** k / np.vectorize(factorial)(k)          # θ^k / k!, (K, pairs)
     coefficients = np.zeros((top, theta.size), dtype=complex)
-    for j in range(_NODES):
+    for j in range(len(D)):
         coefficients[j:j + _POWER_TERMS] += D[j] * series / (j + k + 1)
     return powers @ coefficients
 
@@ -249,14 +252,8 @@ class _Step:
 
     def __init__(self, problem, t_a, t_b, q_a):
         self.t_a, self.t_b, self.q_a = t_a, t_b, q_a
-        nodes, _ = _gauss(_NODES)
-        t_nodes = t_a + (t_b - t_a) * nodes
         self.h = problem.stretch(t_a, np.array([t_b]))[0]
-        u = problem.stretch(t_a, t_nodes) / self.h
-        fit = np.linalg.solve(np.vander(u - 0.5, _NODES, increasing=True),
-                              problem.matrices(t_nodes).reshape(_NODES, -1))
-        N = q_a.size
-        coefficients = fit.reshape(_NODES, N, N)   # P(u) = Σ_j C_j (u - 1/2)^j
+        coefficients = self._fit(problem, _NODES)
         for centre in _CENTRES:
             frozen = np.tensordot((centre - 0.5) ** np.arange(_NODES), coefficients, axes=1)
             lam, V = eig(frozen)
@@ -270,7 +267,7 @@ class _Step:
         C = coefficients.copy()
         C[0] -= frozen
         self.D = Vinv @ C @ V                              # D_j in the eigenbasis
-        self.lam, self.V = lam, V
+        self.lam, self.V, self.Vinv, self.frozen = lam, V, Vinv, frozen
         self.theta = self.h * (lam[None, :] - lam[:, None])
         E = _centred(self.theta)
         omega1 = self.h * np.einsum("jab,jab->ab", self.D, E)
@@ -280,7 +277,19 @@ class _Step:
         x_b = _exp_times(omega1 + omega2, self.z_a)
         self.q_b = (V @ (growth * x_b)).real
         self.estimate = np.abs(problem.weights(t_b) * (V @ (growth * (omega2 @ self.z_a)))).max()
-        self.defect = x_b - _exp_times(omega1, self.z_a)
+        self.x_b = x_b
+        self.dense_D = None
+
+    def _fit(self, problem, count):
+        """The coefficients C_j (count, N, N) of the polynomial P(u) = Σ_j C_j (u - 1/2)^j that
+        interpolates M at ``count`` Gauss-Legendre nodes of the step in t."""
+        nodes, _ = _gauss(count)
+        t_nodes = self.t_a + (self.t_b - self.t_a) * nodes
+        u = problem.stretch(self.t_a, t_nodes) / self.h
+        fit = np.linalg.solve(np.vander(u - 0.5, count, increasing=True),
+                              problem.matrices(t_nodes).reshape(count, -1))
+        N = len(self.q_a)
+        return fit.reshape(count, N, N)
 
     def dense_error(self, problem):
         """The error of the dense output in the middle of the step (t, not s): its difference
@@ -294,17 +303,23 @@ class _Step:
 
     def dense(self, problem, t):
         """The states at times t inside the step, x(u) = exp(Ω1(u)) x(0) + u δ with the partial
-        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv; exp(Ω1(u)) by its
-        Taylor series on the vectors (``_omega1_rows``), which stops when a term falls below 1e-17
-        of x(0).
+        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv, and
+        δ = x(1) - exp(Ω1(1)) x(0), which carries the dropped Ω2(u) linearly in u.
 
-        δ = x(1) - exp(Ω1(1)) x(0) carries the dropped Ω2(u) linearly in u, so that the dense
-        error is of the size of Ω2, which the step's estimate bounds. (The first-order
-        x(u) = (I + Ω1(u)) x(0) drops Ω1(u)²/2 as well, uncontrolled: measured 6e3 rtol inside
-        the steps of a long retraction whose step ends were within 7 rtol.)"""
-        u = problem.stretch(self.t_a, t) / self.h
+        Ω1(u) is that of a fit of M at ``_DENSE_NODES`` nodes (``_DENSE_NODES`` more evaluations
+        for each step with outputs): the step's cubic fit integrates exactly only over the whole
+        step (Gauss-Legendre), and inside it its error reached 20 δ (measured on a step of 200
+        periods). exp(Ω1(u)) is summed as a Taylor series on the vectors, which stops when a
+        term falls below 1e-17 of x(0). (The first-order x(u) = (I + Ω1(u)) x(0) dropped
+        Ω1(u)²/2, uncontrolled: measured 6e3 rtol inside the steps of a long retraction whose
+        step ends were within 7 rtol.)"""
+        if self.dense_D is None:
+            C = self._fit(problem, _DENSE_NODES)
+            C[0] -= self.frozen
+            self.dense_D = self.Vinv @ C @ self.V
+        u = np.append(problem.stretch(self.t_a, t) / self.h, 1.0)
         grow = np.exp(np.outer(u * self.h, self.lam))                  # e^(u h λ_b), (m, N)
-        omega1 = self._omega1_rows(u, grow)
+        omega1 = self._omega1_rows(u, grow, self.dense_D)
         z = np.broadcast_to(self.z_a, grow.shape).astype(complex)
         term = z
         for k in range(1, 30):
@@ -312,30 +327,31 @@ class _Step:
             z = z + term
             if np.abs(term).max() <= 1e-17 * np.abs(self.z_a).max():
                 break
-        z = z + u[:, None] * self.defect[None, :]
-        return (grow * z) @ self.V.T
+        z = z[:-1] + u[:-1, None] * (self.x_b - z[-1])[None, :]
+        return (grow[:-1] * z) @ self.V.T
 
-    def _omega1_rows(self, u, grow):
+    def _omega1_rows(self, u, grow, D):
         """The function Y -> the rows Ω1(u_i) Y_i, Y of shape (m, N), for the partial Ω1(u).
 
         For |θ_ab| ≥ 1, ψ_j = e^(θu) Q_j(u) - Q_j(0), Q_j(v) = Σ_i (-1)^i j!/(j-i)! (v - 1/2)^(j-i)
         θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) Y costs five (m × N) by
         (N × N) products; for |θ| < 1 (a mode with itself) a series in θ (``_close_weights``)."""
+        count = len(D)
         close = np.abs(self.theta) < 1.0
         with np.errstate(divide="ignore", invalid="ignore"):
             inverse = np.where(close, 0.0, 1.0 / self.theta)
-        H = [sum((-1.0) ** (j - p) * factorial(j) / factorial(p) * self.D[j]
-                 * inverse ** (j - p + 1) for j in range(p, _NODES)) for p in range(_NODES)]
-        at_start = sum((-0.5) ** p * H[p] for p in range(_NODES))
-        powers = [(u - 0.5)[:, None] ** p for p in range(_NODES)]
+        H = [sum((-1.0) ** (j - p) * factorial(j) / factorial(p) * D[j]
+                 * inverse ** (j - p + 1) for j in range(p, count)) for p in range(count)]
+        at_start = sum((-0.5) ** p * H[p] for p in range(count))
+        powers = [(u - 0.5)[:, None] ** p for p in range(count)]
         a, b = np.nonzero(close)
         theta = self.theta[a, b]
-        pairs = (_close_weights(u, theta, self.D[:, a, b]) * np.exp(theta / 2.0)
+        pairs = (_close_weights(u, theta, D[:, a, b]) * np.exp(theta / 2.0)
                  if a.size else None)
 
         def rows(Y):
             moved = grow * Y
-            w = sum(powers[p] * (moved @ H[p].T) for p in range(_NODES)) / grow
+            w = sum(powers[p] * (moved @ H[p].T) for p in range(count)) / grow
             w = w - Y @ at_start.T
             if pairs is not None:
                 np.add.at(w.T, a, (pairs * Y[:, b]).T)
@@ -421,7 +437,7 @@ def _integrate(case, t, n, rtol, reached):
     schedule, t_end = case.schedule, t[-1]
     L0, rate0, _ = schedule.relative_rates(np.array(0.0))
     dt = min(t_end, 0.05 / abs(rate0)) if rate0 != 0 else t_end
-    t_a, steps, attempts, failure = 0.0, [], 0, None
+    t_a, steps, evaluations, failure = 0.0, [], 0, None
     while t_a < t_end:
         if dt >= (1.0 - _SLIVER) * (t_end - t_a):   # no sliver of rounding left at the end
             dt = t_end - t_a
@@ -433,14 +449,14 @@ def _integrate(case, t, n, rtol, reached):
                        f"{dt:.3g} s at t = {t_a:.6g} s after {len(steps)} steps (it needs the "
                        f"modal frequencies to be fast against L̇/L; try method='DOP853')")
             break
-        attempts += 1
+        evaluations += _NODES
         step = _Step(problem, t_a, t_end if dt == t_end - t_a else t_a + dt, q)
         if step.failed:
             dt /= 2.0
             continue
         error = step.estimate / scale
         if error <= rtol:
-            attempts += 1
+            evaluations += _NODES + _DENSE_NODES
             error = max(error, step.dense_error(problem) / scale)
         if error <= rtol:
             steps.append(step)
@@ -457,7 +473,7 @@ def _integrate(case, t, n, rtol, reached):
     done = t[t <= t_a] if steps else t[t == 0.0]
     states = _dense(problem, steps, done, q_initial=problem.to_state(0.0, f0, fdot0))
     f, fdot = problem.from_states(done, states)
-    return f, fdot, len(steps), attempts * _NODES, failure
+    return f, fdot, len(steps), evaluations, failure
 
 
 def _dense(problem, steps, t, q_initial):
