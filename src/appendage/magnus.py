@@ -62,8 +62,6 @@ from threadpoolctl import threadpool_limits
 _NODES = 4
 """Gauss-Legendre nodes per step at which the coefficients are evaluated (a cubic fit of M)."""
 
-_DENSE_NODES = 6
-"""Nodes of the fit of M behind the dense output of a step (a quintic)."""
 
 _CLOCK_NODES = 12
 """Gauss-Legendre nodes for s = ∫ L^(-p/2) dt over a step (|Δ ln L| ≤ MAX_LOG_STEP): round-off."""
@@ -173,6 +171,19 @@ def _exp_times(omega, z):
     return total
 
 
+def _exp_rows(apply, Y):
+    """The rows exp(Ω_i) Y_i of Y (m, N), ``apply(Y)`` giving the rows Ω_i Y_i: the Taylor series,
+    stopped when a term falls below 1e-17 of Y."""
+    total = term = np.asarray(Y, dtype=complex)
+    size = np.abs(total).max()
+    for k in range(1, 30):
+        term = apply(term) / k
+        total = total + term
+        if np.abs(term).max() <= 1e-17 * size:
+            break
+    return total
+
+
 _BINOMIAL = np.array([[1, 0, 0, 0], [-0.5, 1, 0, 0], [0.25, -1, 1, 0], [-0.125, 0.75, -1.5, 1]])
 """(u - 1/2)^k = Σ_j _BINOMIAL[k, j] u^j, k = 0..3."""
 
@@ -253,7 +264,13 @@ class _Step:
     def __init__(self, problem, t_a, t_b, q_a):
         self.t_a, self.t_b, self.q_a = t_a, t_b, q_a
         self.h = problem.stretch(t_a, np.array([t_b]))[0]
-        coefficients = self._fit(problem, _NODES)
+        nodes, _ = _gauss(_NODES)
+        self.t_nodes = t_a + (t_b - t_a) * nodes
+        self.M_nodes = problem.matrices(self.t_nodes)
+        u = problem.stretch(t_a, self.t_nodes) / self.h
+        N = q_a.size
+        coefficients = np.linalg.solve(np.vander(u - 0.5, _NODES, increasing=True),
+                                       self.M_nodes.reshape(_NODES, -1)).reshape(_NODES, N, N)
         for centre in _CENTRES:
             frozen = np.tensordot((centre - 0.5) ** np.arange(_NODES), coefficients, axes=1)
             lam, V = eig(frozen)
@@ -277,56 +294,55 @@ class _Step:
         x_b = _exp_times(omega1 + omega2, self.z_a)
         self.q_b = (V @ (growth * x_b)).real
         self.estimate = np.abs(problem.weights(t_b) * (V @ (growth * (omega2 @ self.z_a)))).max()
-        self.x_b = x_b
+        self.x_b, self.omega1 = x_b, omega1
         self.dense_D = None
 
-    def _fit(self, problem, count):
-        """The coefficients C_j (count, N, N) of the polynomial P(u) = Σ_j C_j (u - 1/2)^j that
-        interpolates M at ``count`` Gauss-Legendre nodes of the step in t."""
-        nodes, _ = _gauss(count)
-        t_nodes = self.t_a + (self.t_b - self.t_a) * nodes
-        u = problem.stretch(self.t_a, t_nodes) / self.h
-        fit = np.linalg.solve(np.vander(u - 0.5, count, increasing=True),
-                              problem.matrices(t_nodes).reshape(count, -1))
-        N = len(self.q_a)
-        return fit.reshape(count, N, N)
+    def fit_dense(self, problem, before):
+        """Fit M for the dense output by a quintic through the step's four nodes, its end t_b and
+        ``before``, the (time, M) of the previous step's last node, or its start t_a if None.
+        Returns the evaluations of the coefficients spent (1 or 2).
 
-    def dense_error(self, problem):
-        """The error of the dense output in the middle of the step (t, not s): its difference
-        from the end of a step over the first half, in the weights of ``problem.weights``."""
-        middle = 0.5 * (self.t_a + self.t_b)
-        half = _Step(problem, self.t_a, middle, self.q_a)
-        if half.failed:
-            return np.inf
-        dense = self.dense(problem, np.array([middle]))[0].real
-        return np.abs(problem.weights(middle) * (dense - half.q_b)).max()
+        The step's own cubic integrates exactly only over the whole step (Gauss-Legendre): inside
+        it its error reached 20 δ (measured on a step over 200 periods of a retraction)."""
+        ends = [self.t_b] if before else [self.t_a, self.t_b]
+        evaluated = problem.matrices(np.array(ends))
+        if before:
+            times = [before[0], *self.t_nodes, self.t_b]
+            values = [before[1], *self.M_nodes, evaluated[0]]
+        else:
+            times = [self.t_a, *self.t_nodes, self.t_b]
+            values = [evaluated[0], *self.M_nodes, evaluated[1]]
+        u = problem.stretch(self.t_a, np.array(times)) / self.h
+        N = len(self.q_a)
+        C = np.linalg.solve(np.vander(u - 0.5, len(u), increasing=True),
+                            np.array(values).reshape(len(u), -1)).reshape(len(u), N, N)
+        C[0] -= self.frozen
+        self.dense_D = self.Vinv @ C @ self.V
+        return len(ends)
+
+    def quadrature_error(self, problem):
+        """The difference that the quintic of ``fit_dense`` makes to Ω1(1) x(0), at the step's end
+        and in the weights of ``problem.weights``: an estimate of the error of the cubic's Filon
+        quadrature, which the estimate from Ω2 leaves out (on a thousandfold retraction, 15 times
+        that estimate, where Ω1 carried the amplitude's change over a step of 2e4 rad)."""
+        grow = np.exp(self.h * self.lam)
+        quintic = self._omega1_rows(np.array([1.0]), grow[None, :], self.dense_D)
+        change = quintic(self.z_a[None, :])[0] - self.omega1 @ self.z_a
+        return np.abs(problem.weights(self.t_b) * (self.V @ (grow * change))).max()
 
     def dense(self, problem, t):
         """The states at times t inside the step, x(u) = exp(Ω1(u)) x(0) + u δ with the partial
-        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv, and
-        δ = x(1) - exp(Ω1(1)) x(0), which carries the dropped Ω2(u) linearly in u.
-
-        Ω1(u) is that of a fit of M at ``_DENSE_NODES`` nodes (``_DENSE_NODES`` more evaluations
-        for each step with outputs): the step's cubic fit integrates exactly only over the whole
-        step (Gauss-Legendre), and inside it its error reached 20 δ (measured on a step of 200
-        periods). exp(Ω1(u)) is summed as a Taylor series on the vectors, which stops when a
-        term falls below 1e-17 of x(0). (The first-order x(u) = (I + Ω1(u)) x(0) dropped
-        Ω1(u)²/2, uncontrolled: measured 6e3 rtol inside the steps of a long retraction whose
-        step ends were within 7 rtol.)"""
+        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv of the quintic
+        fit of ``fit_dense`` (made here if it was not), and δ = x(1) - exp(Ω1(1)) x(0), which
+        carries the dropped Ω2(u) linearly in u. (The first-order x(u) = (I + Ω1(u)) x(0)
+        dropped Ω1(u)²/2, uncontrolled: measured 6e3 rtol inside the steps of a long retraction
+        whose step ends were within 7 rtol.)"""
         if self.dense_D is None:
-            C = self._fit(problem, _DENSE_NODES)
-            C[0] -= self.frozen
-            self.dense_D = self.Vinv @ C @ self.V
+            self.fit_dense(problem, None)
         u = np.append(problem.stretch(self.t_a, t) / self.h, 1.0)
         grow = np.exp(np.outer(u * self.h, self.lam))                  # e^(u h λ_b), (m, N)
-        omega1 = self._omega1_rows(u, grow, self.dense_D)
-        z = np.broadcast_to(self.z_a, grow.shape).astype(complex)
-        term = z
-        for k in range(1, 30):
-            term = omega1(term) / k
-            z = z + term
-            if np.abs(term).max() <= 1e-17 * np.abs(self.z_a).max():
-                break
+        z = _exp_rows(self._omega1_rows(u, grow, self.dense_D),
+                      np.broadcast_to(self.z_a, grow.shape))
         z = z[:-1] + u[:-1, None] * (self.x_b - z[-1])[None, :]
         return (grow[:-1] * z) @ self.V.T
 
@@ -456,8 +472,9 @@ def _integrate(case, t, n, rtol, reached):
             continue
         error = step.estimate / scale
         if error <= rtol:
-            evaluations += _NODES + _DENSE_NODES
-            error = max(error, step.dense_error(problem) / scale)
+            before = (steps[-1].t_nodes[-1], steps[-1].M_nodes[-1]) if steps else None
+            evaluations += step.fit_dense(problem, before)
+            error = max(error, step.quadrature_error(problem) / scale)
         if error <= rtol:
             steps.append(step)
             t_a, q = step.t_b, step.q_b
