@@ -9,7 +9,7 @@ SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
 .PHONY: book test test-without-browser python chromium tex tex-packages lint unit notebooks \
-	book-from-outputs browser pdf portability benchmark validate clean
+	book-from-outputs browser pdf portability benchmark fuzz validate clean
 
 # Nothing here sets a BLAS variable: the pages and tests pass with any kernel and thread count
 # (make portability), and the package limits BLAS threads itself where that is faster.
@@ -102,6 +102,11 @@ portability: $(BIN)/.installed
 
 benchmark: $(BIN)/.installed
 	$(BIN)/python benchmarks/integrators.py
+
+# The randomized differential test of the Magnus integrator (appendage.fuzz): 600 random cases
+# against DOP853 and the exact Bessel form, about FUZZ_MINUTES minutes on one core; not in make test.
+fuzz: $(BIN)/.installed
+	$(BIN)/python -m appendage.fuzz
 
 # The EXUDYN peer check of the axial-inertia term (about 15 min): validation/exudyn_deployment.json
 validate: $(BIN)/.installed

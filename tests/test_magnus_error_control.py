@@ -12,6 +12,7 @@ import appendage as ap
 from appendage import fuzz, numerical
 from appendage.casefile import case_from_mapping
 from appendage.magnus import ErrorControlWarning
+from test_magnus import relative
 
 
 def case_of(system, schedule, t_end, deflection, velocity, mix):
@@ -29,17 +30,13 @@ FAST = {
     "uniform, 3 modes": case_of(ap.Beam(500.0, 0.5), ap.Uniform(0.5, 19500.0), 1e-3, 0.1, 0.0,
                                 [1.0, 0.5, 0.2]),
 }
-"""Deployments faster than the modes oscillate (abs(L̇/L)/ω_1 up to 1e3 and 3.5e3): 807 and 220
-rtol before the fix."""
+"""Deployments faster than the modes oscillate (abs(L̇/L)/ω_1 up to 1e3 and 3.5e3): the Magnus
+integrator alone errs by 805 and 220 rtol there at rtol 1e-10."""
 
 RETRACTION = case_of(ap.Beam(0.1, 10.0), ap.Uniform(1.0, -0.999 / 1000), 1000.0, 0.01, 0.0,
                      [1.0])
 """A thousandfold retraction over 5.6e4 periods (3.5e5 rad), n = 1: 1e5 rtol at rtol 1e-10 before
 the fix."""
-
-
-def relative(actual, reference):
-    return np.abs(actual - reference).max() / np.abs(reference).max()
 
 
 @pytest.mark.parametrize("name", list(FAST))

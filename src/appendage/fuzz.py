@@ -2,19 +2,21 @@
 random valid cases, each solved by it and by an independent reference, and the achieved error of
 the deflection relative to its peak, as a multiple of the rtol asked for.
 
-A case is drawn by its slowness σ_0 = abs(L̇/L)/ω_1 at t = 0 (log-uniform in [1e-4, 10]) and its
-log-length change x = ln(L_end/L0) (sign and size random), under any law, system and switch, with
-n = 1 to 8 modes, a random modal mix and rtol log-uniform in [1e-10, 1e-5]; the stiffness is set
-from σ_0. It is kept if it is valid as the command line judges it (``casefile.check_limits``: slope,
-slowness ≤ 100, round-off of the phase), if its stiffness stays positive (``modal_frequency``),
-if σ stays in [1e-4, 10] over the run, and if its reference is affordable:
+A case is drawn by its slowness σ_0 = abs(L̇/L)/ω_1 at t = 0 (log-uniform in [1e-4, 10]) and
+its phase, under any law, system and switch, with n = 1 to 8 modes, a random modal mix and rtol
+log-uniform in [1e-10, 1e-5]; the length change that gives that phase follows from σ ∝ L^a along
+the law, and the stiffness from σ_0. It is kept if it is valid as the command line judges it
+(``casefile.check_limits``: slope, slowness ≤ 100, round-off of the phase), if its stiffness
+stays positive (``modal_frequency``), if σ stays in [1e-4, 10] over the run, and by its
+reference:
 
-- ``"dop853"``: DOP853 at rtol 1e-12, confirmed by a second run at 1e-13 (agreement within a tenth
-  of the rtol tested; a case that fails this is excluded and counted), for a phase of the fastest
-  mode Φ_n = ∫ω_n dt of at most ``DOP853_PHASE`` rad;
+- ``"dop853"``: DOP853 at rtol 1e-12 and 1e-13, the second the reference, the first its
+  confirmation (agreement within a tenth of the rtol tested; a case whose references disagree
+  more is excluded and counted); the phase of the fastest
+  mode Φ_n = ∫ω_n dt is drawn log-uniform in [1, ``DOP853_PHASE``] rad (DOP853's cost);
 - ``"bessel"``: the uniform beam of the paper's model at n = 1, where the uncoupled Eq. 15 is the
-  exact solution (``uncoupled(form="bessel", library="mpmath")``), up to ``BESSEL_PERIODS``
-  periods.
+  exact solution (``uncoupled(form="bessel", library="mpmath")``); the periods Φ_1/2π of mode 1
+  are drawn log-uniform in [0.1, ``BESSEL_PERIODS``].
 
 ``python -m appendage.fuzz`` (``make fuzz``) runs ``CASES`` cases and prints the distribution.
 """
@@ -108,8 +110,9 @@ _POWER = {Uniform: -1.0, Exponential: 0.0, SquareLinear: -2.0}
 
 
 def _log_length(a, phase, rng):
-    """x = ln(L_end/L0) such that ∫ dL / (σ L) = σ_0 Φ_1 scaled: (1 - e^(-ax))/a = ±``phase``
-    (a deployment or a retraction at random; the other if that one cannot reach it), or None."""
+    """x = ln(L_end/L0) such that Φ_1 = ∫ dL / (σ L) with σ = σ_0 (L/L0)^a, that is
+    (1 - e^(-ax))/a = ±``phase`` (= σ_0 Φ_1): a deployment or a retraction at random, the other if
+    that one cannot reach it, or None if neither can."""
     for sign in rng.permutation([-1.0, 1.0]):
         target = sign * phase
         if a == 0:

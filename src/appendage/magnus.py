@@ -22,27 +22,47 @@ One step [s_a, s_a + h] (u = (s - s_a)/h):
    precisely x(1) = expm(Ω1 + Ω2) x(0) (scipy.linalg.expm).
 
 The local error is O(h⁵) with a constant set by the slow terms alone, not by ω, so the method is of
-order 4 and its step count does not grow with the mode number (measured: order 4.0-4.2 on the
-paper's cases; the same steps for n = 3, 10 and 20). References: Magnus 1954, Comm. Pure Appl.
+order 4 and its step count does not grow with the mode number (measured: order 4.4 on the soft
+beam of ``studies.cost``; 186, 189 and 191 steps for n = 3, 10 and 20 on the paper's exponential
+case at rtol 1e-8). References: Magnus 1954, Comm. Pure Appl.
 Math. 7, 649; Iserles 2002, "On the global error of discretization methods for highly-oscillatory
 ordinary differential equations", BIT 42, 561 (modified Magnus, Filon quadrature); Hochbruck and
 Lubich 1999, "Exponential integrators for quantum-classical molecular dynamics", BIT 39, 620.
 
-Step size: Ω2's contribution, V e^(hλ) Ω2 z, is the local error of the same step without it (an
-embedded pair of orders 3 and 4); it is kept below ``rtol`` times the largest state so far, both
-in displacement units (f and (df/ds)/√k), and the step is rescaled by (rtol/estimate)^(1/4).
-The global error of the deflection is then about rtol (uniform and tether cases) to 8 rtol
-(exponential), relative to the peak (measured in ``benchmarks/integrators.py``).
+Step size: two estimates of a step's local error, both at its end, are each kept below ``rtol``
+times the largest state so far, in displacement units (f and (df/ds)/√k, times (L/L0)^e where
+that exceeds 1, so that a retracting beam's deflection u = L^e Σ f_i φ_i is held too), and the
+step is rescaled by (rtol/estimate)^(1/4):
 
-Dense output at the requested times costs four matrix products per step, not a step each:
-x(u) = (I + Ω1(u)) x(0) with the partial Filon integrals, plus the part of x(1) that this misses,
-spread linearly over the step; its error is about twice that at the step ends (measured).
+- Ω2's contribution, V e^(hλ) Ω2 z, the local error of the same step without it (an embedded
+  pair of orders 3 and 4);
+- the change to Ω1(1) z of a quintic fit of M (through the step's four nodes, the previous step's
+  last node and the step's end: one evaluation more a step): the error of the cubic's Filon
+  quadrature, which Ω2 does not see. Where Ω1 carries the amplitude's change over a long step
+  it dominates: 15 times Ω2's on the steps of 2e4 rad of a thousandfold retraction (below).
+
+Dense output at the requested times costs a few matrix products per step, not a step each:
+x(u) = exp(Ω1(u)) x(0) + u δ with the partial Filon integrals of the quintic fit (whose error
+inside the step the cubic's, exact over the whole step only, exceeded 20 times) and
+δ = x(1) - exp(Ω1(1)) x(0), the dropped Ω2(u) spread linearly over the step.
+
+Measured: the paper's four cases (n = 3, 20 001 outputs) at rtol 1e-6, 1e-8, 1e-10 within 1.05
+rtol of the peak deflection against DOP853 at 1e-13 (square-linear: Eq. 29, round-off); the
+randomized differential test ``appendage.fuzz`` (FUZZ_SUMMARY).
 
 Limits: the frozen matrix must be diagonalisable with a well-conditioned eigenbasis. Near a
 defective M̄ (an eigenvalue pair crossing critical damping) the frozen point is moved inside the
 step (the step is then of order 3); if no point of the step gives a condition number below
-``MAX_CONDITION``, the step is halved. The method gains nothing where the slow terms are not slow
-(|L̇/L| L^(p/2) comparable with √k_1), and needs a monotone or constant L.
+``MAX_CONDITION``, the step is halved. The method needs a monotone or constant L, and it gains
+nothing where the slow terms are not slow: where the slowness abs(L̇/L)/ω_1 (``slowness``) exceeds
+``MAX_SLOWNESS`` = 1, its estimates fail (805 and 220 rtol at rtol 1e-10 on deployments whose
+slowness reaches 1e3 and 3.5e3) and ``integrate`` hands the case to DOP853
+(``numerical.FALLBACK_RTOL``), saying so in the solution's message; if the fastest mode turns
+more than ``numerical.FALLBACK_PHASE`` rad, it keeps this integrator and warns
+(``ErrorControlWarning``). The round-off of the phase, ε Φ_n, bounds any double-precision
+solution (1.2e-10 of the peak on a uniform beam retracted a thousandfold over 3.5e5 rad,
+ε Φ_1 = 7.8e-11, at rtol 1e-12): where ε Φ_n exceeds ``rtol`` the integrator warns
+(``ErrorControlWarning``).
 
 No library provides this integrator (scipy's solve_ivp steppers are explicit or implicit
 Runge-Kutta/BDF methods that resolve every period); it is written here from scipy.linalg's eig and
@@ -435,7 +455,8 @@ def magnus(case, t, n, rtol, reached=None):
 
     Returns (f, ḟ, steps, evaluations, failure): f and ḟ (shape (n, k)) at the first k output
     times, all of them unless the integration failed; the accepted steps; the evaluations of the
-    coefficients (K, G), four per step attempted (rejected ones included); and failure, None or
+    coefficients (K, G), four per step attempted (rejected ones included) and one more per step
+    that passes the first estimate (two for the first); and failure, None or
     the reason the step size collapsed (the solution then stops at the last accepted step).
 
     BLAS is held to one thread meanwhile: its matrices are at most 40 × 40, where threads only add

@@ -31,11 +31,13 @@ _IMPLICIT = ("Radau", "BDF", "LSODA")
 
 FALLBACK_RTOL = 1e-2
 """DOP853 in place of method="magnus" runs at this fraction of the rtol asked (at least
-``SOLVE_IVP_RTOL[0]``): its global error grows to tens of its rtol."""
+``SOLVE_IVP_RTOL[0]``): its global error is 100-700 times its rtol on the paper's cases
+(``benchmarks/integrators.py``)."""
 
 FALLBACK_PHASE = 1e5
 """Largest phase Φ_n (rad) of the fastest mode over which method="magnus" falls back to DOP853
-(about 4e6 evaluations at 40 a radian; beyond, it keeps the Magnus integrator and warns)."""
+(at rtol 1e-12 it took 473 s for 3.5e5 rad, measured; beyond, the Magnus integrator is kept, with
+a warning)."""
 
 
 def rtol_range(method):
@@ -54,13 +56,18 @@ def integrate(case, t, n=None, method="DOP853", rtol=1e-10, atol=None, progress=
     initial modal coordinate or velocity; or ``"magnus"``, the frequency-independent modified
     Magnus integrator of ``appendage.magnus``, with ``rtol`` in ``MAGNUS_RTOL`` ([1e-13, 1e-2]),
     whose local error per step stays below ``rtol`` times the largest (√k-weighted) state so far;
-    it takes no ``atol``. ``progress``: draw a progress bar on stderr if it is a terminal.
+    it takes no ``atol``. Where its slow terms are not slow (abs(L̇/L)/ω_1 above
+    ``magnus.MAX_SLOWNESS`` = 1) it hands the case to DOP853 at ``FALLBACK_RTOL`` times rtol,
+    and the message says so; a ``magnus.ErrorControlWarning`` where it cannot (a phase beyond
+    ``FALLBACK_PHASE``) or where the round-off of the phase exceeds rtol. ``progress``: draw a
+    progress bar on stderr if it is a terminal.
 
     Returns a ``Solution``: modal coordinates f (m^(3/2) for a beam, m for a tether) and ḟ (per
     second) at ``t``, the length L (m), the deflection (m) at the tip of a beam or the middle of a
     tether, and the diagnostics: ``method``, ``rtol``, ``steps`` (accepted steps), ``evaluations``
     of the coefficients (K, G) (solve_ivp's nfev plus njev, each evaluating them once; Magnus:
-    four per step attempted), ``status`` 0 and ``message``. If the integrator fails, an
+    four per step attempted, one more per step passing its first estimate), ``status`` 0 and
+    ``message``. If the integrator fails, an
     ``IntegrationError`` (a RuntimeError) whose ``solution`` holds the output times reached,
     status -1 and the integrator's message.
     """
