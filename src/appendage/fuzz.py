@@ -7,8 +7,8 @@ its phase, under any law, system and switch, with n = 1 to 8 modes, a random mod
 log-uniform in [1e-10, 1e-5]; the length change that gives that phase follows from σ ∝ L^a along
 the law, and the stiffness from σ_0. It is kept if it is valid as the command line judges it
 (``casefile.check_limits``: slope, slowness ≤ 100, round-off of the phase), if its stiffness
-stays positive (``modal_frequency``), if σ stays in [1e-4, 10] over the run, and by its
-reference:
+stays positive (``modal_frequency``), if σ stays at most 10 over the run (a retraction takes
+it below 1e-4 on the way to many periods), and by its reference:
 
 - ``"dop853"``: DOP853 at rtol 1e-12 and 1e-13, the second the reference, the first its
   confirmation (agreement within a tenth of the rtol tested; a case whose references disagree
@@ -39,7 +39,7 @@ from .schedules import Exponential, SquareLinear, Uniform
 from .systems import Beam, Tether
 
 SLOWNESS = (1e-4, 10.0)
-"""The range of σ = abs(L̇/L)/ω_1 (bare frequency) over the run of every case drawn."""
+"""The range of σ_0 = abs(L̇/L)/ω_1 (bare frequency) at t = 0, and the largest σ over the run."""
 
 RTOL = (1e-10, 1e-5)
 """The range of the rtol asked of the Magnus integrator (log-uniform)."""
@@ -159,7 +159,7 @@ def draw(rng, bessel):
     ends = schedule.length(np.array([0.0, t_end]))
     rates = np.abs(schedule.rate(np.array([0.0, t_end])) / ends)
     slowness = rates * ends ** (p / 2) / math.sqrt(k[0])
-    if not (SLOWNESS[0] <= slowness.min() and slowness.max() <= SLOWNESS[1]):
+    if slowness.max() > SLOWNESS[1]:
         return None
     periods = math.sqrt(k[0]) * abs(casefile.clock(schedule, t_end, p / 2)) / (2 * math.pi)
     return Drawn(case, rtol, "bessel" if bessel else "dop853", float(slowness.max()), periods)
