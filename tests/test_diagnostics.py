@@ -73,16 +73,17 @@ def test_solve_ivp_counts(method):
 
 
 def test_magnus_counts():
-    """Evaluations: four Gauss-Legendre nodes per step attempted, counted by the wrapper; steps:
-    the accepted steps, counted by the integrator's callback."""
+    """Evaluations: four Gauss-Legendre nodes per step attempted and the end of each step that
+    passes the first estimate (and the start of the first), counted by the wrapper; steps: the
+    accepted steps, counted by the integrator's callback."""
     CALLS.clear()
     solution = ap.integrate(CASE, T, method="magnus", rtol=1e-9)
     evaluations = len(CALLS)
     accepted = []
     magnus.magnus(CASE, T, 2, 1e-9, reached=accepted.append)
-    assert solution.evaluations == evaluations and evaluations % 4 == 0
+    assert solution.evaluations == evaluations
     assert solution.steps == len(accepted) > 0
-    assert evaluations >= 4 * len(accepted)
+    assert evaluations >= 5 * len(accepted) + 1
     assert (solution.method, solution.rtol, solution.status, solution.success) == (
         "magnus", 1e-9, 0, True)
     assert "reached the end" in solution.message
