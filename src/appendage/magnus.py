@@ -370,7 +370,7 @@ class _Step:
         """The function Y -> the rows Ω1(u_i) Y_i, Y of shape (m, N), for the partial Ω1(u).
 
         For |θ_ab| ≥ 1, ψ_j = e^(θu) Q_j(u) - Q_j(0), Q_j(v) = Σ_i (-1)^i j!/(j-i)! (v - 1/2)^(j-i)
-        θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) Y costs five (m × N) by
+        θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) Y costs len(D) + 1 (m × N) by
         (N × N) products; for |θ| < 1 (a mode with itself) a series in θ (``_close_weights``)."""
         count = len(D)
         close = np.abs(self.theta) < 1.0
