@@ -22,43 +22,66 @@ One step [s_a, s_a + h] (u = (s - s_a)/h):
    precisely x(1) = expm(Ω1 + Ω2) x(0) (scipy.linalg.expm).
 
 The local error is O(h⁵) with a constant set by the slow terms alone, not by ω, so the method is of
-order 4 and its step count does not grow with the mode number (measured: order 4.0-4.2 on the
-paper's cases; the same steps for n = 3, 10 and 20). References: Magnus 1954, Comm. Pure Appl.
+order 4 and its step count does not grow with the mode number (measured: order 4.4 on the soft
+beam of ``studies.cost``; 186, 189 and 191 steps for n = 3, 10 and 20 on the paper's exponential
+case at rtol 1e-8). References: Magnus 1954, Comm. Pure Appl.
 Math. 7, 649; Iserles 2002, "On the global error of discretization methods for highly-oscillatory
 ordinary differential equations", BIT 42, 561 (modified Magnus, Filon quadrature); Hochbruck and
 Lubich 1999, "Exponential integrators for quantum-classical molecular dynamics", BIT 39, 620.
 
-Step size: Ω2's contribution, V e^(hλ) Ω2 z, is the local error of the same step without it (an
-embedded pair of orders 3 and 4); it is kept below ``rtol`` times the largest state so far, both
-in displacement units (f and (df/ds)/√k), and the step is rescaled by (rtol/estimate)^(1/4).
-The global error of the deflection is then about rtol (uniform and tether cases) to 8 rtol
-(exponential), relative to the peak (measured in ``benchmarks/integrators.py``).
+Step size: two estimates of a step's local error, both at its end, are each kept below ``rtol``
+times the largest state so far, in displacement units (f and (df/ds)/√k, times (L/L0)^e where
+that exceeds 1, so that a retracting beam's deflection u = L^e Σ f_i φ_i is held too), and the
+step is rescaled by (rtol/estimate)^(1/4):
 
-Dense output at the requested times costs four matrix products per step, not a step each:
-x(u) = (I + Ω1(u)) x(0) with the partial Filon integrals, plus the part of x(1) that this misses,
-spread linearly over the step; its error is about twice that at the step ends (measured).
+- Ω2's contribution, V e^(hλ) Ω2 z, the local error of the same step without it (an embedded
+  pair of orders 3 and 4);
+- the change to Ω1(1) z of a quintic fit of M (through the step's four nodes, the previous step's
+  last node and the step's end: one evaluation more a step): the error of the cubic's Filon
+  quadrature, which Ω2 does not see. Where Ω1 carries the amplitude's change over a long step
+  it dominates: 15 times Ω2's on the steps of 2e4 rad of a thousandfold retraction (below).
+
+Dense output at the requested times costs a few matrix products per step, not a step each:
+x(u) = exp(Ω1(u)) x(0) + u δ with the partial Filon integrals of the quintic fit (whose error
+inside the step the cubic's, exact over the whole step only, exceeded 20 times) and
+δ = x(1) - exp(Ω1(1)) x(0), the dropped Ω2(u) spread linearly over the step.
+
+Measured: the paper's four cases (n = 3, 20 001 outputs) at rtol 1e-6, 1e-8, 1e-10 within 1.05
+rtol of the peak deflection against DOP853 at 1e-13 (square-linear: Eq. 29, round-off); the
+randomized differential test ``appendage.fuzz`` (FUZZ_SUMMARY).
 
 Limits: the frozen matrix must be diagonalisable with a well-conditioned eigenbasis. Near a
 defective M̄ (an eigenvalue pair crossing critical damping) the frozen point is moved inside the
 step (the step is then of order 3); if no point of the step gives a condition number below
-``MAX_CONDITION``, the step is halved. The method gains nothing where the slow terms are not slow
-(|L̇/L| L^(p/2) comparable with √k_1), and needs a monotone or constant L.
+``MAX_CONDITION``, the step is halved. The method needs a monotone or constant L, and it gains
+nothing where the slow terms are not slow: where the slowness abs(L̇/L)/ω_1 (``slowness``) exceeds
+``MAX_SLOWNESS`` = 1, its estimates fail (805 and 220 rtol at rtol 1e-10 on deployments whose
+slowness reaches 1e3 and 3.5e3) and ``integrate`` hands the case to DOP853
+(``numerical.FALLBACK_RTOL``), saying so in the solution's message; if the fastest mode turns
+more than ``numerical.FALLBACK_PHASE`` rad, it keeps this integrator and warns
+(``ErrorControlWarning``). The round-off of the phase, ε Φ_n, bounds any double-precision
+solution (1.2e-10 of the peak on a uniform beam retracted a thousandfold over 3.5e5 rad,
+ε Φ_1 = 7.8e-11, at rtol 1e-12): where ε Φ_n exceeds ``rtol`` the integrator warns
+(``ErrorControlWarning``).
 
 No library provides this integrator (scipy's solve_ivp steppers are explicit or implicit
 Runge-Kutta/BDF methods that resolve every period); it is written here from scipy.linalg's eig and
 expm and scipy.special's Gauss-Legendre nodes.
 """
 
+import warnings
 from functools import cache
 from math import factorial
 
 import numpy as np
+from scipy.integrate import quad
 from scipy.linalg import eig, expm
 from scipy.special import roots_legendre
 from threadpoolctl import threadpool_limits
 
 _NODES = 4
 """Gauss-Legendre nodes per step at which the coefficients are evaluated (a cubic fit of M)."""
+
 
 _CLOCK_NODES = 12
 """Gauss-Legendre nodes for s = ∫ L^(-p/2) dt over a step (|Δ ln L| ≤ MAX_LOG_STEP): round-off."""
@@ -68,6 +91,39 @@ MAX_LOG_STEP = 0.5
 
 MAX_CONDITION = 1e6
 """Largest condition number of the frozen matrix's eigenvector basis accepted."""
+
+MAX_SLOWNESS = 1.0
+"""Largest slowness abs(L̇/L)/ω_1 over the run (``slowness``) at which ``integrate`` uses this
+integrator; above it, DOP853 (see ``numerical.integrate``)."""
+
+ROUND_OFF = float(np.finfo(float).eps)
+"""ε of double precision: the relative round-off of a phase."""
+
+
+class ErrorControlWarning(RuntimeWarning):
+    """The integrator ran where its error control does not hold: the round-off of the phase
+    exceeds rtol, or the slow terms are not slow and DOP853 would take too long."""
+
+
+def slowness(case, t_end):
+    """The largest abs(L̇/L)/ω_1 over [0, ``t_end``] (ω_1 = √k_1 L^(-p/2), the bare frequency of
+    mode 1): a power of L under each law, so the larger of its values at the two ends."""
+    k, p = case.system.stiffness_law(1)
+    L, rate, _ = case.schedule.relative_rates(np.array([0.0, t_end]))
+    return float((np.abs(rate) * L ** (p / 2.0)).max() / np.sqrt(k[0]))
+
+
+def phase(case, t_end, n):
+    """Φ_n = √k_n ∫ L^(-p/2) dt over [0, ``t_end``] (rad): the bare phase of mode ``n``, by
+    scipy.integrate.quad (for a cost estimate)."""
+    k, p = case.system.stiffness_law(n)
+    s, _ = quad(lambda t: case.schedule.relative_rates(t)[0] ** (-p / 2.0), 0.0, t_end,
+                limit=200)
+    return float(np.sqrt(k[-1]) * s)
+
+
+_SLIVER = 1e-6
+"""A step that would leave less than this fraction of itself before t_end is stretched to it."""
 
 MAX_STEPS = 20_000
 """Accepted steps after which the integration gives up."""
@@ -135,6 +191,19 @@ def _exp_times(omega, z):
     return total
 
 
+def _exp_rows(apply, Y):
+    """The rows exp(Ω_i) Y_i of Y (m, N), ``apply(Y)`` giving the rows Ω_i Y_i: the Taylor series,
+    stopped when a term falls below 1e-17 of Y."""
+    total = term = np.asarray(Y, dtype=complex)
+    size = np.abs(total).max()
+    for k in range(1, 30):
+        term = apply(term) / k
+        total = total + term
+        if np.abs(term).max() <= 1e-17 * size:
+            break
+    return total
+
+
 _BINOMIAL = np.array([[1, 0, 0, 0], [-0.5, 1, 0, 0], [0.25, -1, 1, 0], [-0.125, 0.75, -1.5, 1]])
 """(u - 1/2)^k = Σ_j _BINOMIAL[k, j] u^j, k = 0..3."""
 
@@ -197,13 +266,13 @@ def _close_weights(u, theta, D):
     """Σ_j D_j ψ_j(θ; u) e^(-θ/2) for pairs with |θ| < 1, shape (m, pairs), from
     ψ_j = e^(θ/2) Σ_k θ^k/k! [c^(j+k+1) - (-1/2)^(j+k+1)] / (j + k + 1), c = u - 1/2: a product
     of the powers of c (m × I) with coefficients (I × pairs)."""
-    top = _NODES + _POWER_TERMS
+    top = len(D) + _POWER_TERMS
     i = np.arange(1, top + 1)
     powers = (u - 0.5)[:, None] ** i - (-0.5) ** i                     # (m, I)
     k = np.arange(_POWER_TERMS)[:, None]
     series = theta[None, :] ** k / np.vectorize(factorial)(k)          # θ^k / k!, (K, pairs)
     coefficients = np.zeros((top, theta.size), dtype=complex)
-    for j in range(_NODES):
+    for j in range(len(D)):
         coefficients[j:j + _POWER_TERMS] += D[j] * series / (j + k + 1)
     return powers @ coefficients
 
@@ -214,14 +283,14 @@ class _Step:
 
     def __init__(self, problem, t_a, t_b, q_a):
         self.t_a, self.t_b, self.q_a = t_a, t_b, q_a
-        nodes, _ = _gauss(_NODES)
-        t_nodes = t_a + (t_b - t_a) * nodes
         self.h = problem.stretch(t_a, np.array([t_b]))[0]
-        u = problem.stretch(t_a, t_nodes) / self.h
-        fit = np.linalg.solve(np.vander(u - 0.5, _NODES, increasing=True),
-                              problem.matrices(t_nodes).reshape(_NODES, -1))
+        nodes, _ = _gauss(_NODES)
+        self.t_nodes = t_a + (t_b - t_a) * nodes
+        self.M_nodes = problem.matrices(self.t_nodes)
+        u = problem.stretch(t_a, self.t_nodes) / self.h
         N = q_a.size
-        coefficients = fit.reshape(_NODES, N, N)   # P(u) = Σ_j C_j (u - 1/2)^j
+        coefficients = np.linalg.solve(np.vander(u - 0.5, _NODES, increasing=True),
+                                       self.M_nodes.reshape(_NODES, -1)).reshape(_NODES, N, N)
         for centre in _CENTRES:
             frozen = np.tensordot((centre - 0.5) ** np.arange(_NODES), coefficients, axes=1)
             lam, V = eig(frozen)
@@ -235,7 +304,7 @@ class _Step:
         C = coefficients.copy()
         C[0] -= frozen
         self.D = Vinv @ C @ V                              # D_j in the eigenbasis
-        self.lam, self.V = lam, V
+        self.lam, self.V, self.Vinv, self.frozen = lam, V, Vinv, frozen
         self.theta = self.h * (lam[None, :] - lam[:, None])
         E = _centred(self.theta)
         omega1 = self.h * np.einsum("jab,jab->ab", self.D, E)
@@ -244,38 +313,87 @@ class _Step:
         growth = np.exp(self.h * lam)
         x_b = _exp_times(omega1 + omega2, self.z_a)
         self.q_b = (V @ (growth * x_b)).real
-        self.estimate = np.abs(problem.weights * (V @ (growth * (omega2 @ self.z_a)))).max()
-        self.defect = x_b - self.z_a - omega1 @ self.z_a
+        self.estimate = np.abs(problem.weights(t_b) * (V @ (growth * (omega2 @ self.z_a)))).max()
+        self.x_b, self.omega1 = x_b, omega1
+        self.dense_D = None
+
+    def fit_dense(self, problem, before):
+        """Fit M for the dense output by a quintic through the step's four nodes, its end t_b and
+        ``before``, the (time, M) of the previous step's last node, or its start t_a if None.
+        Returns the evaluations of the coefficients spent (1 or 2).
+
+        The step's own cubic integrates exactly only over the whole step (Gauss-Legendre): inside
+        it its error reached 20 δ (measured on a step over 200 periods of a retraction)."""
+        ends = [self.t_b] if before else [self.t_a, self.t_b]
+        evaluated = problem.matrices(np.array(ends))
+        if before:
+            times = [before[0], *self.t_nodes, self.t_b]
+            values = [before[1], *self.M_nodes, evaluated[0]]
+        else:
+            times = [self.t_a, *self.t_nodes, self.t_b]
+            values = [evaluated[0], *self.M_nodes, evaluated[1]]
+        u = problem.stretch(self.t_a, np.array(times)) / self.h
+        N = len(self.q_a)
+        C = np.linalg.solve(np.vander(u - 0.5, len(u), increasing=True),
+                            np.array(values).reshape(len(u), -1)).reshape(len(u), N, N)
+        C[0] -= self.frozen
+        self.dense_D = self.Vinv @ C @ self.V
+        return len(ends)
+
+    def quadrature_error(self, problem):
+        """The difference that the quintic of ``fit_dense`` makes to Ω1(1) x(0), at the step's end
+        and in the weights of ``problem.weights``: an estimate of the error of the cubic's Filon
+        quadrature, which the estimate from Ω2 leaves out (on a thousandfold retraction, 15 times
+        that estimate, where Ω1 carried the amplitude's change over a step of 2e4 rad)."""
+        grow = np.exp(self.h * self.lam)
+        quintic = self._omega1_rows(np.array([1.0]), grow[None, :], self.dense_D)
+        change = quintic(self.z_a[None, :])[0] - self.omega1 @ self.z_a
+        return np.abs(problem.weights(self.t_b) * (self.V @ (grow * change))).max()
 
     def dense(self, problem, t):
-        """The states at times t inside the step, x(u) = (I + Ω1(u)) x(0) + u δ with the partial
-        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv.
+        """The states at times t inside the step, x(u) = exp(Ω1(u)) x(0) + u δ with the partial
+        Ω1(u) = h Σ_j D_j ∘ ψ_j(θ; u), ψ_j(θ; u) = ∫_0^u (v - 1/2)^j e^(θv) dv of the quintic
+        fit of ``fit_dense`` (made here if it was not), and δ = x(1) - exp(Ω1(1)) x(0), which
+        carries the dropped Ω2(u) linearly in u. (The first-order x(u) = (I + Ω1(u)) x(0)
+        dropped Ω1(u)²/2, uncontrolled: measured 6e3 rtol inside the steps of a long retraction
+        whose step ends were within 7 rtol.)"""
+        if self.dense_D is None:
+            self.fit_dense(problem, None)
+        u = np.append(problem.stretch(self.t_a, t) / self.h, 1.0)
+        grow = np.exp(np.outer(u * self.h, self.lam))                  # e^(u h λ_b), (m, N)
+        z = _exp_rows(self._omega1_rows(u, grow, self.dense_D),
+                      np.broadcast_to(self.z_a, grow.shape))
+        z = z[:-1] + u[:-1, None] * (self.x_b - z[-1])[None, :]
+        return (grow[:-1] * z) @ self.V.T
+
+    def _omega1_rows(self, u, grow, D):
+        """The function Y -> the rows Ω1(u_i) Y_i, Y of shape (m, N), for the partial Ω1(u).
 
         For |θ_ab| ≥ 1, ψ_j = e^(θu) Q_j(u) - Q_j(0), Q_j(v) = Σ_i (-1)^i j!/(j-i)! (v - 1/2)^(j-i)
-        θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) x(0) costs four (m × N) by
-        (N × N) products; for |θ| < 1 (a mode with itself) a series in θ (``_close_weights``).
-        δ = x(1) - (I + Ω1(1)) x(0) carries the dropped Ω2(u) + Ω1(u)²/2 linearly in u (halves the
-        dense error, measured)."""
-        u = problem.stretch(self.t_a, t) / self.h
-        grow = np.exp(np.outer(u * self.h, self.lam))                  # e^(u h λ_b), (m, N)
+        θ^(-i-1), and e^(θ_ab u) = e^(-uhλ_a) e^(uhλ_b), so Ω1(u) Y costs len(D) + 1 (m × N) by
+        (N × N) products; for |θ| < 1 (a mode with itself) a series in θ (``_close_weights``)."""
+        count = len(D)
         close = np.abs(self.theta) < 1.0
         with np.errstate(divide="ignore", invalid="ignore"):
             inverse = np.where(close, 0.0, 1.0 / self.theta)
-        w = np.zeros_like(grow)
-        for p in range(_NODES):
-            H = sum((-1.0) ** (j - p) * factorial(j) / factorial(p) * self.D[j]
-                    * inverse ** (j - p + 1) for j in range(p, _NODES)) * self.z_a
-            w += np.outer((u - 0.5) ** p, np.ones(len(self.lam))) * (grow @ H.T)
-            w -= (-0.5) ** p * H.sum(axis=1)[None, :] * grow
-        w /= grow
+        H = [sum((-1.0) ** (j - p) * factorial(j) / factorial(p) * D[j]
+                 * inverse ** (j - p + 1) for j in range(p, count)) for p in range(count)]
+        at_start = sum((-0.5) ** p * H[p] for p in range(count))
+        powers = [(u - 0.5)[:, None] ** p for p in range(count)]
         a, b = np.nonzero(close)
-        if a.size:
-            theta = self.theta[a, b]
-            weights = _close_weights(u, theta, self.D[:, a, b])
-            np.add.at(w.T, a, (weights * self.z_a[b] * np.exp(theta / 2.0)).T)
-        # The dropped Ω2(u) and Ω1(u)²/2, known at u = 1, spread linearly over the step.
-        z = self.z_a + self.h * w + u[:, None] * self.defect[None, :]
-        return (grow * z) @ self.V.T
+        theta = self.theta[a, b]
+        pairs = (_close_weights(u, theta, D[:, a, b]) * np.exp(theta / 2.0)
+                 if a.size else None)
+
+        def rows(Y):
+            moved = grow * Y
+            w = sum(powers[p] * (moved @ H[p].T) for p in range(count)) / grow
+            w = w - Y @ at_start.T
+            if pairs is not None:
+                np.add.at(w.T, a, (pairs * Y[:, b]).T)
+            return self.h * w
+
+        return rows
 
 
 class _Problem:
@@ -285,10 +403,18 @@ class _Problem:
         self.coefficients = case.system.coefficients(n, case.schedule)
         k, self.p = case.system.stiffness_law(n)
         self.root_k = np.sqrt(k)
-        self.weights = np.concatenate([1.0 / self.root_k, 1.0 / self.root_k])
-        """Displacement units: the error of f_i and of (df/ds)_i / √k_i."""
         self.schedule = case.schedule
+        self.L0 = case.schedule.L0
+        self.length_exponent = case.system.length_exponent
         self.n = n
+
+    def weights(self, t):
+        """The weights of the state at time t in which the error is measured: displacement
+        units, f_i and (df/ds)_i / √k_i, times (L/L0)^e where that exceeds 1 (e of u = L^e Σ f_i
+        φ_i: a retracting beam), so that both f and the deflection are held to rtol."""
+        L = self.schedule.relative_rates(np.asarray(t, dtype=float))[0]
+        growth = max(1.0, float((L / self.L0) ** self.length_exponent))
+        return np.concatenate([growth / self.root_k, growth / self.root_k])
 
     def stretch(self, t_a, t):
         """s(t) - s(t_a) = ∫_(t_a)^t L^(-p/2) dt by Gauss-Legendre quadrature, t an array."""
@@ -329,7 +455,8 @@ def magnus(case, t, n, rtol, reached=None):
 
     Returns (f, ḟ, steps, evaluations, failure): f and ḟ (shape (n, k)) at the first k output
     times, all of them unless the integration failed; the accepted steps; the evaluations of the
-    coefficients (K, G), four per step attempted (rejected ones included); and failure, None or
+    coefficients (K, G), four per step attempted (rejected ones included) and one more per step
+    that passes the first estimate (two for the first); and failure, None or
     the reason the step size collapsed (the solution then stops at the last accepted step).
 
     BLAS is held to one thread meanwhile: its matrices are at most 40 × 40, where threads only add
@@ -343,13 +470,14 @@ def _integrate(case, t, n, rtol, reached):
     problem = _Problem(case, n)
     f0, fdot0 = case.initial_state(n)
     q = problem.to_state(0.0, f0, fdot0)
-    scale = max(np.abs(problem.weights * q).max(), np.finfo(float).tiny)
+    scale = max(np.abs(problem.weights(0.0) * q).max(), np.finfo(float).tiny)
     schedule, t_end = case.schedule, t[-1]
     L0, rate0, _ = schedule.relative_rates(np.array(0.0))
     dt = min(t_end, 0.05 / abs(rate0)) if rate0 != 0 else t_end
-    t_a, steps, attempts, failure = 0.0, [], 0, None
+    t_a, steps, evaluations, failure = 0.0, [], 0, None
     while t_a < t_end:
-        dt = min(dt, t_end - t_a)
+        if dt >= (1.0 - _SLIVER) * (t_end - t_a):   # no sliver of rounding left at the end
+            dt = t_end - t_a
         L_a = schedule.relative_rates(np.array(t_a))[0]
         while abs(np.log(schedule.relative_rates(np.array(t_a + dt))[0] / L_a)) > MAX_LOG_STEP:
             dt /= 2.0
@@ -358,22 +486,32 @@ def _integrate(case, t, n, rtol, reached):
                        f"{dt:.3g} s at t = {t_a:.6g} s after {len(steps)} steps (it needs the "
                        f"modal frequencies to be fast against L̇/L; try method='DOP853')")
             break
-        attempts += 1
-        step = _Step(problem, t_a, t_a + dt, q)
+        evaluations += _NODES
+        step = _Step(problem, t_a, t_end if dt == t_end - t_a else t_a + dt, q)
         if step.failed:
             dt /= 2.0
             continue
         error = step.estimate / scale
         if error <= rtol:
+            before = (steps[-1].t_nodes[-1], steps[-1].M_nodes[-1]) if steps else None
+            evaluations += step.fit_dense(problem, before)
+            error = max(error, step.quadrature_error(problem) / scale)
+        if error <= rtol:
             steps.append(step)
-            t_a, q = t_a + dt, step.q_b
-            scale = max(scale, np.abs(problem.weights * q).max())
+            t_a, q = step.t_b, step.q_b
+            scale = max(scale, np.abs(problem.weights(t_a) * q).max())
             reached(t_a)
         dt *= min(2.0, max(0.2, 0.9 * (rtol / max(error, 1e-300)) ** 0.25))
+    turned = sum(step.h * np.abs(step.lam.imag).max() for step in steps)
+    if ROUND_OFF * turned > rtol:
+        warnings.warn(f"method='magnus' at rtol = {rtol:g}: the fastest mode turned through "
+                      f"{turned:.3g} rad, whose round-off ({ROUND_OFF:.2g} times it, "
+                      f"{ROUND_OFF * turned:.2g}) exceeds rtol; the error may too",
+                      ErrorControlWarning, stacklevel=4)
     done = t[t <= t_a] if steps else t[t == 0.0]
     states = _dense(problem, steps, done, q_initial=problem.to_state(0.0, f0, fdot0))
     f, fdot = problem.from_states(done, states)
-    return f, fdot, len(steps), attempts * _NODES, failure
+    return f, fdot, len(steps), evaluations, failure
 
 
 def _dense(problem, steps, t, q_initial):
