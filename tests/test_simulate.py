@@ -12,6 +12,7 @@ import struct
 import subprocess
 import sys
 import termios
+import warnings
 from pathlib import Path
 
 import matplotlib
@@ -864,7 +865,9 @@ def test_a_boom_with_a_tip_body_from_a_case_file(tmp_path):
             "initial": {"deflection": 0.01, "mix": [1.0, 0.0, 0.0, 0.0]},
             "solve": {"points": 2001, "rtol": 1e-8}}
     case, s = case_from_mapping(data)
-    text = summary(simulate(case, s.method, s.rtol, s.points))
+    with warnings.catch_warnings():  # the Magnus integrator's trial steps overflowed here once
+        warnings.simplefilter("error", RuntimeWarning)
+        text = summary(simulate(case, s.method, s.rtol, s.points))
     beam = case.system
     for column, L in enumerate((1.0, 1.5)):
         lam = frequency_roots(beam.tip_mass / (beam.m * L), beam.tip_inertia / (beam.m * L**3))[0]

@@ -487,8 +487,9 @@ def _integrate(case, t, n, rtol, reached):
                        f"modal frequencies to be fast against L̇/L; try method='DOP853')")
             break
         evaluations += _NODES
-        step = _Step(problem, t_a, t_end if dt == t_end - t_a else t_a + dt, q)
-        if step.failed:
+        with np.errstate(over="ignore", invalid="ignore"):  # a trial step far too long
+            step = _Step(problem, t_a, t_end if dt == t_end - t_a else t_a + dt, q)
+        if step.failed or not np.isfinite(step.estimate):
             dt /= 2.0
             continue
         error = step.estimate / scale
