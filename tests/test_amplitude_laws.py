@@ -166,14 +166,15 @@ def test_exponent_change_and_modal_exponents():
 
 def test_tolerance_changes_against_eq29_and_a_tighter_rtol():
     """Reference: Eq. 29, the exact coupled solution of the square case, and the Magnus integrator
-    at rtol 1e-11. At rtol 1e-9 the fitted exponents move by far less than 1e-6 (the page states
-    < 1e-12 against Eq. 29 and < 1e-6 against 1e-11); a solution whose amplitudes are off by a
+    at rtol 1e-10 (above the round-off floor of the exponential runs' phase, 1.9e-11). At rtol
+    1e-9 the fitted exponents move by far less than 1e-6 (the page states < 1e-12 against Eq. 29
+    and < 1e-6 against 1e-10); a solution whose amplitudes are off by a
     factor (L/L_0)^0.001 is caught by 0.001."""
     cases = laws.runs()
     keys = [("square", "deployment"), ("tether", "retrieval")]
     solutions = {key: laws.solve(cases[key], samples=201) for key in keys}
     changes = laws.tolerance_changes(cases, solutions, tight=keys[1:])
-    assert list(changes) == ["square deployment, Eq. 29 exact", "tether retrieval, rtol 1e-11"]
+    assert list(changes) == ["square deployment, Eq. 29 exact", "tether retrieval, rtol 1e-10"]
     assert all(change.shape == (3,) and change.max() < 1e-6 for change in changes.values())
     run = solutions[keys[0]]
     off = (run.length / run.length[0]) ** 0.001

@@ -221,7 +221,7 @@ def exponent_change(case, solution, reference):
     return np.abs(modal_exponents(case, reference) - modal_exponents(case, solution))
 
 
-def tolerance_changes(cases, solutions, rtol=1e-11, tight=TIGHT, every=10):
+def tolerance_changes(cases, solutions, rtol=1e-10, tight=TIGHT, every=10):
     """How much the fitted exponents of the runs (``solutions``, from ``solve`` at ``RTOL``) owe
     to the integrator: {label: ``exponent_change`` (n,)} against Eq. 29 (``square_exact``, the
     exact coupled solution) for the square deployment at every ``every``-th sample (Eq. 29 costs
