@@ -23,7 +23,7 @@ every problem's file (``make benchmarks-data``).
 import json
 import math
 import platform
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -76,7 +76,6 @@ class Problem:
     modes: int
     samples: int
     source: str
-    tip_body: dict = field(default_factory=dict)
 
     @property
     def path(self):
@@ -117,9 +116,11 @@ PROBLEMS = {p.name: p for p in (
     Problem("tether-fast", "fast exponential retrieval of the paper's tether", "a reeling "
             "acceleration that lowers the tension by a quarter", TETHER_FULL, 20, 2001,
             "new: appendage.benchmark"),
+    Problem("soft-tip-mass", "exponential deployment of a soft beam with a tip mass", "a tip "
+            "body (M/(mL) 0.5 → 1/6) and its share of the axial force", BEAM_FULL, 16, 2001,
+            "EXUDYN's run exponential_0.05 with a 1 kg tip mass (validation/)"),
 )}
-"""The benchmark problems by name (a tip-body problem joins them when ``Beam`` has a tip body:
-its ``tip_body`` then holds the body's mass and inertia)."""
+"""The benchmark problems by name."""
 
 
 def problem(name):
