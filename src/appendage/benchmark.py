@@ -23,6 +23,7 @@ every problem's file (``make benchmarks-data``).
 import json
 import math
 import platform
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,6 +34,7 @@ from scipy.interpolate import CubicSpline
 from .casefile import STEPPED_COST, clock, read_case
 from .cases import Case
 from .envelopes import phase_times
+from .magnus import ErrorControlWarning
 from .numerical import integrate, square_exact
 from .schedules import SquareLinear
 from .studies.switches import FULLEST, SWITCHES, with_switches
@@ -171,7 +173,12 @@ def _check(case, t, n):
 
 
 def _solve(case, t, n, rtol=RTOL):
-    return integrate(case, t, n=n, method="magnus", rtol=rtol).deflection
+    with warnings.catch_warnings():
+        # at RTOL / 100 the phase's round-off (ε Φ_n: 5.2e-12 in `square`) may exceed the rtol
+        # asked, and the integrator warns; it stays below RTOL, so the difference from the
+        # reference still measures the reference's error
+        warnings.simplefilter("ignore", ErrorControlWarning)
+        return integrate(case, t, n=n, method="magnus", rtol=rtol).deflection
 
 
 def reference(p):
