@@ -104,7 +104,8 @@ benchmark: $(BIN)/.installed
 	$(BIN)/python benchmarks/integrators.py
 
 # The randomized differential test of the Magnus integrator (appendage.fuzz): 600 random cases
-# against DOP853 and the exact Bessel form, about FUZZ_MINUTES minutes on one core; not in make test.
+# against DOP853 and the exact Bessel form, about 12 minutes of CPU on one core (711 s
+# measured); not part of make test.
 fuzz: $(BIN)/.installed
 	$(BIN)/python -m appendage.fuzz
 

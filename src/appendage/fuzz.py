@@ -18,7 +18,8 @@ it below 1e-4 on the way to many periods), and by its reference:
   exact solution (``uncoupled(form="bessel", library="mpmath")``); the periods Φ_1/2π of mode 1
   are drawn log-uniform in [0.1, ``BESSEL_PERIODS``].
 
-``python -m appendage.fuzz`` (``make fuzz``) runs ``CASES`` cases and prints the distribution.
+``python -m appendage.fuzz`` (``make fuzz``) runs ``CASES`` cases and prints the distribution
+(711 s of CPU on one core, measured).
 """
 
 import argparse

@@ -48,7 +48,10 @@ inside the step the cubic's, exact over the whole step only, exceeded 20 times) 
 
 Measured: the paper's four cases (n = 3, 20 001 outputs) at rtol 1e-6, 1e-8, 1e-10 within 1.05
 rtol of the peak deflection against DOP853 at 1e-13 (square-linear: Eq. 29, round-off); the
-randomized differential test ``appendage.fuzz`` (FUZZ_SUMMARY).
+randomized differential test ``appendage.fuzz`` (600 valid cases, beams and tethers, every law
+and switch, n = 1 to 8, slowness 1e-4 to 10, up to 5e4 periods, rtol 1e-10 to 1e-5): error /
+rtol median 0.055, 99 % 1.9, largest 6.6 (where DOP853 took over), none above 10; 92 handed to
+DOP853, none warned, 18 excluded (references not confirmed).
 
 Limits: the frozen matrix must be diagonalisable with a well-conditioned eigenbasis. Near a
 defective M̄ (an eigenvalue pair crossing critical damping) the frozen point is moved inside the
