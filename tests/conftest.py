@@ -144,3 +144,20 @@ def peaks(t, u):
     k = np.flatnonzero((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:])) + 1
     left, mid, right = u[k - 1], u[k], u[k + 1]
     return mid - (right - left) ** 2 / (8.0 * (left - 2.0 * mid + right))
+
+
+def toml_text(tables):
+    """A TOML text of {table: {key: value}} with str, bool, int, float and list values, for the
+    case-file tests (no TOML writer is needed for these)."""
+
+    def value(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return f'"{v}"'
+        if isinstance(v, (list, tuple)):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return repr(float(v)) if not isinstance(v, int) else repr(v)
+
+    return "".join(f"[{name}]\n" + "".join(f"{k} = {value(v)}\n" for k, v in body.items()) + "\n"
+                   for name, body in tables.items())

@@ -23,6 +23,7 @@ from appendage.casefile import (
 from appendage.initial import MAX_SLOPE
 from appendage.report import simulate, summary
 from appendage.schedules import Exponential, SquareLinear, Uniform
+from conftest import toml_text
 
 LAMBDA = (1.87510407, 4.69409113, 7.85475744)
 """λ_1..3 of 1 + cosh λ cos λ = 0 (Eq. 6c), the standard cantilever roots."""
@@ -35,20 +36,6 @@ BEAM = {"beam": {"EI": 500.0, "m": 0.5},
 
 def _with(data, table, **keys):
     return {**data, table: {**data.get(table, {}), **keys}}
-
-
-def _toml(tables):
-    def value(v):
-        if isinstance(v, bool):
-            return "true" if v else "false"
-        if isinstance(v, str):
-            return f'"{v}"'
-        if isinstance(v, (list, tuple)):
-            return "[" + ", ".join(value(x) for x in v) + "]"
-        return repr(float(v)) if not isinstance(v, int) else repr(v)
-
-    return "".join(f"[{name}]\n" + "".join(f"{k} = {value(v)}\n" for k, v in body.items()) + "\n"
-                   for name, body in tables.items())
 
 
 def _refusal(data):
@@ -84,7 +71,7 @@ def test_the_issues_cases_end_in_one_line_and_exit_2(tmp_path, table, key, value
     code 2. Before: EI = 1e308 printed a RuntimeWarning and 'array must not contain infs or
     NaNs'; 1e150 and m = 1e-300 advised method='DOP853'; 50 m of tip deflection ran."""
     path = tmp_path / "case.toml"
-    path.write_text(_toml(_with(BEAM, table, **{key: value})), encoding="utf-8")
+    path.write_text(toml_text(_with(BEAM, table, **{key: value})), encoding="utf-8")
     run = subprocess.run([sys.executable, "-m", "appendage", "simulate", str(path), "--out",
                           str(tmp_path / "out")], capture_output=True, text=True, timeout=120)
     assert run.returncode == 2
@@ -326,7 +313,7 @@ def test_random_case_files_run_or_end_in_one_line(tmp_path, capsys):
     for seed in range(40):
         data = _random_case(np.random.default_rng(seed))
         path = tmp_path / f"case{seed}.toml"
-        path.write_text(_toml(data), encoding="utf-8")
+        path.write_text(toml_text(data), encoding="utf-8")
         try:
             case, settings = case_from_mapping(data)
         except ValueError:

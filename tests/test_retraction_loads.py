@@ -1,5 +1,6 @@
 """appendage.studies.retraction_loads: the vibration energy against quadrature of the deflection
-over the beam and against the closed-form solution of a frozen length, the root moment against
+over the beam and against the closed-form solution of a frozen length, the root moment it rests
+on (``truncation.root_moment``) against
 φ̂_i''(0) = 2 λ_i² and a finite difference of the deflection, and the laws L^(-2), L^(-3/2) of the
 module docstring on the book's uniform retraction."""
 
@@ -10,7 +11,7 @@ import pytest
 from scipy.integrate import quad
 
 import appendage as ap
-from appendage.studies import amplitude_laws, retraction_loads
+from appendage.studies import amplitude_laws, retraction_loads, truncation
 
 BEAM = ap.Beam(EI=3798.0, m=0.599)
 F, FDOT, L = np.array([0.3, -0.05, 0.01]), np.array([0.02, 0.4, -0.3]), 7.3
@@ -58,7 +59,7 @@ def test_root_moment_against_the_root_curvature():
     """M = EI L^(-5/2) Σ 2 λ_i² f_i (φ̂_i''(0) = 2 λ_i² for Eq. 6a's shapes), and the same from a
     third-order one-sided finite difference of the deflection ``Beam.displacement`` at the root."""
     state = _state(F, FDOT, L)
-    moment = retraction_loads.root_moment(_case(ap.Uniform(L, 1.0)), state)[0]
+    moment = truncation.root_moment(BEAM, state)[0]
     closed = BEAM.EI * L**-2.5 * (2 * ap.cantilever_roots(3) ** 2 * F).sum()
     assert moment == pytest.approx(closed, rel=1e-10)
     h = 1e-3

@@ -33,29 +33,13 @@ from appendage.figures import case_figure, differences_figure, paper_figure, zoo
 from appendage.report import simulate, summary, table, write
 from appendage.schedules import Exponential, SquareLinear, Uniform
 from appendage.systems import Beam, Tether
+from conftest import toml_text
 
 CANTILEVER_ROOTS = (1.87510407, 4.69409113, 7.85475744)
 """λ_1..3 of 1 + cosh λ cos λ = 0 (Eq. 6c), the standard cantilever roots."""
 
 TETHER = {"ms": 550.0, "rho": 8.3e-3, "Omega": 1.16e-3}
 """Table 1's tether and Table 2's orbital rate."""
-
-
-def _toml(tables):
-    """A TOML text of {table: {key: value}} with str, bool, float and list values (no TOML
-    writer is needed for these)."""
-
-    def value(v):
-        if isinstance(v, bool):
-            return "true" if v else "false"
-        if isinstance(v, str):
-            return f'"{v}"'
-        if isinstance(v, (list, tuple)):
-            return "[" + ", ".join(value(x) for x in v) + "]"
-        return repr(v)
-
-    return "".join(f"[{name}]\n" + "".join(f"{k} = {value(v)}\n" for k, v in body.items()) + "\n"
-                   for name, body in tables.items())
 
 
 def _soft_beam(**deployment):
@@ -117,7 +101,7 @@ def test_L_end_gives_the_laws_constant_and_the_schedule_reaches_it(tmp_path, law
     """Reference: by hand, V = (L_end - L0)/T (Eq. 9), b = ln(L_end/L0)/T (Eq. 17),
     c = (L_end² - L0²)/T (Eq. 23), so that L(T) = L_end."""
     path = tmp_path / "deploy.toml"
-    path.write_text(_toml({"beam": {"EI": 500.0, "m": 0.5},
+    path.write_text(toml_text({"beam": {"EI": 500.0, "m": 0.5},
                            "deployment": {"law": law, "L0": 2.0, "duration": 300.0,
                                           "L_end": 30.0},
                            "initial": {"deflection": 0.1}}), encoding="utf-8")
@@ -386,7 +370,7 @@ def test_a_case_without_closed_form_still_runs(tmp_path, tether, law):
     square-linear beam and the exponential tether with uniform tension (Eqs. 16, 22, 31, 42);
     L(t) by hand: L0 (L_end/L0)^(t/T) (Eq. 37) or L0 + V t (Eq. 9)."""
     path = tmp_path / "tether.toml"
-    path.write_text(_toml({"tether": tether,
+    path.write_text(toml_text({"tether": tether,
                            "deployment": {"law": law, "L0": 20_000.0, "duration": 2000.0,
                                           "L_end": 10_000.0},
                            "initial": {"deflection": 10.0}, "solve": {"points": 101}}),
@@ -425,7 +409,7 @@ def test_the_worked_example_from_the_command_line(tmp_path):
     u = L^(-1/2) f ∝ L^(1/2)); f_1 = sqrt(EI λ_1⁴/(m L⁴))/2π (Eq. 8c) at 2 m and 30 m. Run with
     stderr a pipe, so no progress bar may be drawn."""
     case_file = tmp_path / "worked.toml"
-    case_file.write_text(_toml(WORKED), encoding="utf-8")
+    case_file.write_text(toml_text(WORKED), encoding="utf-8")
     out = tmp_path / "results"
     run = subprocess.run(_command("simulate", case_file, "--out", out), capture_output=True,
                          text=True, timeout=120, cwd=tmp_path)
@@ -520,7 +504,7 @@ def error_runs(tmp_path_factory):
     unknown --paper name."""
     folder = tmp_path_factory.mktemp("errors")
     bad = folder / "bad.toml"
-    bad.write_text(_toml({**WORKED, "beam": {"EI": -1.0, "m": 0.5}}), encoding="utf-8")
+    bad.write_text(toml_text({**WORKED, "beam": {"EI": -1.0, "m": 0.5}}), encoding="utf-8")
     argvs = {"missing file": ("simulate", folder / "absent.toml", "--out", folder),
              "bad value": ("simulate", bad, "--out", folder),
              "unknown paper": ("simulate", "--paper", "cubic", "--out", folder)}
@@ -565,13 +549,13 @@ def test_in_process_errors_are_one_line_with_exit_code_2(tmp_path, capsys):
     """Reference: the command line's contract (appendage.__main__): errors are one line on stderr
     with exit code 2, no traceback; argparse's among them."""
     good = tmp_path / "good.toml"
-    good.write_text(_toml(WORKED), encoding="utf-8")
+    good.write_text(toml_text(WORKED), encoding="utf-8")
     broken = tmp_path / "broken.toml"
     broken.write_text("[beam\nEI = 500.0\n", encoding="utf-8")
     negative = tmp_path / "negative.toml"
-    negative.write_text(_toml({**WORKED, "beam": {"EI": -1.0, "m": 0.5}}), encoding="utf-8")
+    negative.write_text(toml_text({**WORKED, "beam": {"EI": -1.0, "m": 0.5}}), encoding="utf-8")
     typo = tmp_path / "typo.toml"
-    typo.write_text(_toml({**WORKED, "beam": {"EI": 500.0, "m": 0.5, "EI_": 1.0}}),
+    typo.write_text(toml_text({**WORKED, "beam": {"EI": 500.0, "m": 0.5, "EI_": 1.0}}),
                     encoding="utf-8")
     a_file = tmp_path / "a-file"
     a_file.write_text("")
@@ -634,7 +618,7 @@ def test_a_progress_bar_is_drawn_on_a_terminal(tmp_path):
     """Reference: tqdm draws on a terminal (disable=None); the bar's format is
     'DESCRIPTION: PP%|...|' (appendage.progress). The pipe case is in the worked example."""
     case_file = tmp_path / "short.toml"
-    case_file.write_text(_toml({**WORKED, "solve": {"points": 2001}}), encoding="utf-8")
+    case_file.write_text(toml_text({**WORKED, "solve": {"points": 2001}}), encoding="utf-8")
     terminal, stdout, code = _run_on_terminal(
         _command("simulate", case_file, "--out", tmp_path / "out"), tmp_path)
     assert code == 0, terminal
@@ -779,7 +763,7 @@ def test_a_slack_tether_fails_before_writing_anything(tmp_path):
     3 ms Ω² L, i.e. c² < 3Ω² (c = ln(100)/500 = 9.2e-3 1/s against √3 Ω = 2.0e-3 1/s): the mode
     has no stiffness, the command fails with one line and writes no file nor folder."""
     path = tmp_path / "slack.toml"
-    path.write_text(_toml({"tether": {**TETHER, "axial_inertia": True},
+    path.write_text(toml_text({"tether": {**TETHER, "axial_inertia": True},
                            "deployment": {"law": "exponential", "L0": 1e4, "L_end": 100.0,
                                           "duration": 500.0},
                            "initial": {"deflection": 10.0}}), encoding="utf-8")

@@ -208,7 +208,9 @@ def _growth(report, amplitude):
     bare = not (getattr(case.system, "has_tip_body", False)
                 or getattr(case.system, "damping_ratio", 0.0))
     if not bare and mode == 0:
-        expected = _adiabatic_growth(case, numerical)
+        from .studies.tip_body import damped_growth
+
+        expected = damped_growth(case, numerical.t)[1]
         law = "the adiabatic law with the tip body and damping"
     lines = [f"amplitude of mode {mode + 1} at {place}: {a[0]:.4g} m "
              f"at L = {L[0]:.4g} m, {a[-1]:.4g} m at L = {L[-1]:.4g} m: growth "
@@ -224,18 +226,6 @@ def _growth(report, amplitude):
                      f"abs(L̇/L) ≪ ω; here abs(L̇/L)/ω of mode {mode + 1} reaches "
                      f"{slowness:.3g} (above {SLOW:g}), so its growth and exponent are rough")
     return lines
-
-
-def _adiabatic_growth(case, numerical):
-    """The first mode's tip amplitude at the end over that at the start in the adiabatic law of a
-    beam with a tip body (``studies.tip_body.tip_amplitude``: L^(1/2) bare, towards L^(3/4) for a
-    heavy tip) and damped, times exp(-∫ζω_1 dt), ω_1 the frozen frequency (``modal_frequency``)."""
-    from .studies.tip_body import tip_amplitude
-
-    beam, L = case.system, numerical.length
-    omega = modal_frequency(case, numerical.t)[0]
-    decay = np.exp(-beam.damping_ratio * np.trapezoid(omega, numerical.t))
-    return float(tip_amplitude(beam, np.array([L[0], L[-1]]))[-1] * decay)
 
 
 _NODE = 1e-9

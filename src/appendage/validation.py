@@ -5,11 +5,17 @@ import numbers
 import numpy as np
 
 
+def _real(name, value, allowed):
+    """``value`` as a float, or a ValueError unless it is a real number (not a bool); ``allowed``
+    completes the message "``name`` must be a real number ..."."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number {allowed}, got {value!r}")
+    return float(value)
+
+
 def positive(name, value):
     """Return ``value`` as a float, or raise unless it is a finite number > 0."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number > 0, got {value!r}")
-    value = float(value)
+    value = _real(name, value, "> 0")
     if not (np.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
     return value
@@ -83,9 +89,7 @@ def all_finite(name, array):
 
 def nonnegative(name, value):
     """Return ``value`` as a float, or raise unless it is a finite number ≥ 0."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number >= 0, got {value!r}")
-    value = float(value)
+    value = _real(name, value, ">= 0")
     if not (np.isfinite(value) and value >= 0):
         raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
     return value
@@ -93,9 +97,7 @@ def nonnegative(name, value):
 
 def fraction(name, value):
     """Return ``value`` as a float, or raise unless it is a real number in [0, 1)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number in [0, 1), got {value!r}")
-    value = float(value)
+    value = _real(name, value, "in [0, 1)")
     if not 0 <= value < 1:
         raise ValueError(f"{name} must be a real number in [0, 1), got {value!r}")
     return value

@@ -18,7 +18,7 @@ from ..display import markdown_table
 from ..envelopes import modal_amplitude, modal_frequency
 from ..numerical import integrate
 from ..schedules import Uniform
-from .tip_body import amplitude_exponent, tip_amplitude
+from .tip_body import amplitude_exponent, damped_growth
 
 EXAMPLE = Path(__file__).resolve().parents[3] / "examples" / "boom_with_tip_mass.toml"
 """The example case file (in the source tree)."""
@@ -75,9 +75,7 @@ def run(case, points=4001):
     L = solution.length
     omega = modal_frequency(case, t[[0, -1]])[0]
     share = modal_amplitude(case, solution).deflection[0]
-    turns = float(np.trapezoid(modal_frequency(case, t)[0], t))
-    law = float(tip_amplitude(case.system, L[[0, -1]])[-1]
-                * np.exp(-case.system.damping_ratio * turns))
+    turns, law = damped_growth(case, t)
     periods = 2 * np.pi / omega
     moment, shear = solution.root_moment, solution.root_shear
     return BoomRun(case, (float(L[0]), float(L[-1])), tuple(omega / (2 * np.pi)),

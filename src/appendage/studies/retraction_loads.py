@@ -10,8 +10,8 @@ state (f, ḟ) is
     ω_i² = C_ii = EI λ_i⁴ / (m L⁴) (Eq. 8c)
 
 (``vibration_energy``), and the bending moment at the root is M = EI u_yy(0, t)
-= EI L^(-5/2) Σ_i f_i φ̂_i''(0) (``root_moment``), φ̂_i''(0) = 2 λ_i². While a mode is adiabatic
-its amplitude a_i ∝ L (Eq. 16a), so E ∝ ω² a² ∝ L^(-2) and the root moment's amplitude
+= EI L^(-5/2) Σ_i f_i φ̂_i''(0) (``truncation.root_moment``), φ̂_i''(0) = 2 λ_i². While a mode
+is adiabatic its amplitude a_i ∝ L (Eq. 16a), so E ∝ ω² a² ∝ L^(-2) and the root moment's amplitude
 2 EI L^(-5/2) λ_i² a_i ∝ L^(-3/2): from 150 m to 2 m the energy grows about 75² and the moment
 about 75^(3/2), while the tip amplitude 2 a_i L^(-1/2) falls as L^(1/2). ``loads`` measures the
 three on a run, ``loads_table`` shows them.
@@ -47,16 +47,6 @@ def vibration_energy(case, solution):
 
 def _root_curvatures(beam, n):
     return np.array([beam.shape(i, 0.0, derivative=2) for i in range(1, n + 1)], dtype=float)
-
-
-def root_moment(case, solution):
-    """M(t) = EI u_yy(0, t) = EI L^(-5/2) Σ_i f_i φ̂_i''(0) (N m), the bending moment at the
-    root of the beam of ``case`` along ``solution`` (``appendage.shapes`` for φ̂_i''). Shape
-    (len(t),)."""
-    beam = _beam(case)
-    f = np.asarray(solution.f, dtype=float)
-    return (beam.EI * np.asarray(solution.length, dtype=float) ** -2.5
-            * (_root_curvatures(beam, f.shape[0]) @ f))
 
 
 def root_moment_amplitude(case, solution):

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import mpmath
 import numpy as np
 
+from ..envelopes import modal_frequency
 from ..loads import curvature_loads, summed_loads
 from ..systems import Beam
 
@@ -172,6 +173,17 @@ def tip_amplitude(beam, L):
 
     values = np.array([law(length) for length in np.atleast_1d(L)])
     return values / values[0]
+
+
+def damped_growth(case, t):
+    """(turns, growth) of the first mode of ``case`` over the times ``t`` (s): its phase
+    ∫ω_1 dt (rad, ω_1 the frozen frequency, ``envelopes.modal_frequency``) and the adiabatic
+    law's growth of its tip amplitude, end over start, ``tip_amplitude`` times
+    exp(-ζ∫ω_1 dt) with the beam's damping ratio ζ."""
+    turns = float(np.trapezoid(modal_frequency(case, t)[0], t))
+    L = case.schedule.length(np.asarray(t, dtype=float)[[0, -1]])
+    law = tip_amplitude(case.system, L)[-1] * np.exp(-case.system.damping_ratio * turns)
+    return turns, float(law)
 
 
 def amplitude_exponent(mu, step=1e-3):

@@ -18,7 +18,7 @@ from matplotlib.lines import Line2D
 from ..cases import MAX_INTEGRATED_MODES
 from ..display import markdown_table
 from ..figures import CYCLE, DPI, percent, sci
-from ..shapes import cantilever_shape
+from ..loads import curvature_loads
 from ..systems import Tether
 from . import switches
 from .switches import FULLEST, LABELS, signed
@@ -57,13 +57,12 @@ def entry(x, floor=FLOOR):
 def root_moment(system, solution):
     """The root bending moment of a beam's Galerkin series, M(0, t) = EI ∂²u/∂y² at y = 0: with
     u = L^(-1/2) Σ f_i φ̂_i(y/L) (Eqs. 5a, 6a), M = EI L^(-5/2) Σ f_i φ̂_i''(0), in N m, at the
-    solution's times (``shapes.cantilever_shape`` with derivative=2)."""
+    solution's times (``loads.curvature_loads``)."""
     if not hasattr(system, "EI"):
         raise ValueError(f"system must be a Beam (a root bending moment needs EI), got "
                          f"{system!r}")
-    f = np.asarray(solution.f, dtype=float)
-    curvature = np.array([cantilever_shape(i, 0.0, 2) for i in range(1, len(f) + 1)])
-    return system.EI * (curvature @ f) / np.asarray(solution.length, dtype=float) ** 2.5
+    return curvature_loads(system, np.asarray(solution.length, dtype=float),
+                           np.asarray(solution.f, dtype=float))[0]
 
 
 @dataclass(frozen=True)
